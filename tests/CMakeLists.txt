@@ -2,7 +2,10 @@ include(GoogleTest)
 
 # Core tests: GoogleTest, labelled "core" (the ASan/UBSan preset runs exactly these).
 add_executable(strutt_core_tests
+  core/test_scene_validate.cpp
   core/test_scene_io.cpp
+  core/test_scene_files.cpp
+  core/test_scene_override_csv.cpp
   core/test_mesh.cpp
   core/test_model.cpp
   core/test_floquet_hill.cpp
