@@ -192,6 +192,7 @@ MeshGeometry meshGeometry(const Scene& scene) {
     const double den = g.r2 * g.r2 * J1 + g.r1 * g.r1 * J2;
     g.eta = g.r1 * g.r1 * J2 / den;
     g.Je = J1 * J2 / den;
+    g.momentSign = scene.friction.momentSign == MomentSign::Physical ? -1.0 : 1.0;
     return g;
 }
 
@@ -214,9 +215,9 @@ MeshWaveform buildMeshWaveform(const Scene& scene) {
 
 MeshPolynomials meshPolynomials(const MeshSegment& segment, const MeshGeometry& g, double mu) {
     MeshPolynomials out;
-    // lever(l) = c0 + c1 l (Eq. 12).
-    const double c1 = g.eta / g.r1 - (1.0 - g.eta) / g.r2;
-    const double c0 = (1.0 - g.eta) * g.D / g.r2;
+    // momentSign * lever(l) = c0 + c1 l (Eq. 12).
+    const double c1 = g.leverSlope();
+    const double c0 = g.leverConstant();
     for (const PairPiece& p : segment.pairs) {
         if (!p.inContact) continue;
         out.km[0] += p.k0;

@@ -224,8 +224,8 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     }
     pr.F = load ? scene.load.torque / g.r1 : 0.0;
     pr.mu = model.effectiveMu();
-    pr.lev1 = g.eta / g.r1 - (1.0 - g.eta) / g.r2;  // lever(l) of Eq. (12)
-    pr.lev0 = (1.0 - g.eta) * g.D / g.r2;
+    pr.lev1 = g.leverSlope();     // signed lever of Eq. (12), friction.moment_sign
+    pr.lev0 = g.leverConstant();
     pr.nonlinear = out.model == ResponseModel::Nonlinear;
     pr.B = scene.load.backlash;
     pr.T = T;

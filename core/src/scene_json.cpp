@@ -26,6 +26,8 @@ const EnumNames<ModelKind> kModelNames = {{"gear-pair", ModelKind::GearPair},
 const EnumNames<Units> kUnitNames = {{"SI", Units::SI}, {"dimensionless", Units::Dimensionless}};
 const EnumNames<BendingForm> kBendingNames = {{"paper", BendingForm::Paper},
                                               {"per-pair", BendingForm::PerPair}};
+const EnumNames<MomentSign> kMomentSignNames = {{"paper", MomentSign::Paper},
+                                                {"physical", MomentSign::Physical}};
 const EnumNames<HillKind> kHillNames = {{"mathieu", HillKind::Mathieu},
                                         {"meissner", HillKind::Meissner},
                                         {"sawtooth", HillKind::Sawtooth}};
@@ -216,9 +218,10 @@ Scene sceneFromJson(const Json& doc) {
             scene.mesh.table =
                 readTable(Section(*table, mesh->path("stiffness_table"), {"phase", "stiffness"}));
     }
-    if (const auto friction = top.section("friction", {"mu", "beta"})) {
+    if (const auto friction = top.section("friction", {"mu", "beta", "moment_sign"})) {
         friction->read("mu", scene.friction.mu);
         friction->read("beta", scene.friction.beta);
+        friction->readEnum("moment_sign", scene.friction.momentSign, kMomentSignNames);
     }
     if (const auto damping = top.section("damping", {"zeta"}))
         damping->read("zeta", scene.damping.zeta);
@@ -315,6 +318,7 @@ Json sceneToJson(const Scene& scene, bool full) {
         Json friction = Json::object();
         friction["mu"] = numberJson(scene.friction.mu, "friction.mu");
         friction["beta"] = numberJson(scene.friction.beta, "friction.beta");
+        friction["moment_sign"] = enumName(scene.friction.momentSign, kMomentSignNames);
         j["friction"] = std::move(friction);
     }
     Json hill = Json::object();

@@ -41,6 +41,10 @@ TEST(SceneOverride, SetsEnumsAndStrings) {
     Scene scene = gearScene();
     applyOverride(scene, "mesh.bending_form", "per-pair");
     EXPECT_EQ(scene.mesh.bendingForm, BendingForm::PerPair);
+    EXPECT_EQ(scene.friction.momentSign, MomentSign::Paper);
+    applyOverride(scene, "friction.moment_sign", "physical");
+    EXPECT_EQ(scene.friction.momentSign, MomentSign::Physical);
+    EXPECT_EQ(sceneFromJsonText(sceneToJsonText(scene)).friction.momentSign, MomentSign::Physical);
     applyOverride(scene, "units", "\"SI\"");
     EXPECT_EQ(scene.units, Units::SI);
     applyOverride(scene, "name", "my gearbox, v2");
@@ -83,7 +87,7 @@ TEST(SceneOverride, UnknownPathListsTheKnownFields) {
     EXPECT_EQ(error.path(), "friction.muu");
     EXPECT_STREQ(error.what(),
                  "unknown field 'friction.muu' for a gear-pair scene; known "
-                 "fields: friction.mu, friction.beta");
+                 "fields: friction.mu, friction.beta, friction.moment_sign");
 
     error = catchSceneError([&] { applyOverride(scene, "frction.mu", "0.1"); });
     EXPECT_EQ(error.path(), "frction.mu");

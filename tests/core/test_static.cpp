@@ -6,7 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Dense>
+#include <algorithm>
+
 #include "strutt/mesh.h"
+#include "strutt/model.h"
+#include "strutt/periodic_system.h"
 #include "strutt/scene_io.h"
 #include "strutt/static_analysis.h"
 
@@ -75,6 +80,64 @@ TEST(StaticAnalysis, EffectsSwitches) {
     for (const auto& smp : staticAnalysis(s, 50).samples)
         EXPECT_NEAR(smp.dWFriction, smp.dWNoBending, 1e-12 * smp.W0);
     EXPECT_THROW((void)staticAnalysis(s, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace strutt
+
+namespace strutt {
+namespace {
+
+/// Quasi-static mesh deflection of the dynamic model (Eq. 13 with Gamma_i = 1) frozen at a
+/// phase: K(phase) x = F e_u with F = T1 / r1, rotational block [u, y1, y2]; delta = u + y1 - y2.
+double frozenDeflection(const Scene& scene, double phase) {
+    const GearPairModel model(scene);
+    const PeriodicSystem sys = model.periodicSystem(1.0, Block::Rotational);
+    int segment = 0;
+    double tau = 0.0;
+    sys.locate(phase * sys.period, segment, tau);
+    const Eigen::MatrixXd M = model.massMatrix();
+    const std::vector<int> dofs = GearPairModel::blockDofs(Block::Rotational);
+    Eigen::MatrixXd K = sys.stiffnessAt(segment, tau);  // M^-1 K, rows scaled by 1 / m
+    for (int a = 0; a < sys.dofs; ++a) K.row(a) *= M(dofs[a], dofs[a]);
+    Eigen::VectorXd F = Eigen::VectorXd::Zero(sys.dofs);
+    F(0) = scene.load.torque / scene.pinion.baseRadius;
+    const Eigen::VectorXd x = K.partialPivLu().solve(F);
+    return x(0) + x(1) - x(2);
+}
+
+// The friction-moment sign switch: with moment_sign = physical the dynamic model's quasi-static
+// deflection change from friction has the sign and (to O(mu)) the size of Eq. (2)'s
+// dW_no_bending in both single-contact segments; with paper (Eq. 13 as printed) the opposite sign.
+TEST(FrictionMomentSign, PhysicalAgreesWithEquation2AndPaperIsOpposite) {
+    Scene scene = presetScene("liu-parker-table1");
+    scene.effects.frictionBending = false;
+    Scene frictionless = scene;
+    frictionless.friction.mu = 0.0;
+    const StaticResult st = staticAnalysis(scene, 100);
+    // Single contact: [0, gamma) pair 1 in recess, [c - 1 + gamma, 1) pair 2 in approach.
+    const double gamma = scene.mesh.gamma, c = scene.mesh.contactRatio;
+    for (const double phase : {0.5 * gamma, 0.5 * (c - 1.0 + gamma + 1.0)}) {
+        const auto sample = std::min_element(st.samples.begin(), st.samples.end(),
+            [&](const StaticSample& a, const StaticSample& b) {
+                return std::abs(a.phase - phase) < std::abs(b.phase - phase);
+            });
+        ASSERT_LT(std::abs(sample->phase - phase), 0.006);
+        const double expected = sample->dWNoBending;
+        ASSERT_GT(std::abs(expected), 1e-7);  // ~0.3 um
+        const double w0 = frozenDeflection(frictionless, sample->phase);
+        scene.friction.momentSign = MomentSign::Physical;
+        const double physical = frozenDeflection(scene, sample->phase) - w0;
+        scene.friction.momentSign = MomentSign::Paper;
+        const double paper = frozenDeflection(scene, sample->phase) - w0;
+        // Eq. (2) is the pinion's moment balance with gear 2 fixed; the dynamic u equation
+        // weighs both gears' friction moments by eta; they agree to O(mu) = 10 %.
+        std::printf("[moment sign] phase %.3f: Eq. (2) %.4f um, physical %.4f um, paper %.4f um\n",
+                    sample->phase, expected * 1e6, physical * 1e6, paper * 1e6);
+        EXPECT_NEAR(physical / expected, 1.0, 0.15) << "phase " << sample->phase;
+        EXPECT_NEAR(paper / expected, -1.0, 0.15) << "phase " << sample->phase;
+        EXPECT_NEAR(paper, -physical, 0.1 * std::abs(physical));
+    }
 }
 
 }  // namespace

@@ -13,6 +13,8 @@
 namespace strutt::ui {
 namespace {
 
+/// Series with more drawable points than this get no markers.
+constexpr qsizetype kMaxMarkers = 150;
 const QColor kPalette[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(255, 127, 14),
                            QColor(148, 103, 189), QColor(140, 86, 75), QColor(23, 190, 207), QColor(127, 127, 127)};
 
@@ -132,9 +134,13 @@ void paintLinePlot(QPainter& p, const QRectF& target, const QVector<PlotSeries>&
             started = true;
             marks.push_back(q);
         }
-        p.setPen(QPen(c, 1.8 * scale));
+        // Dense series (time histories) are drawn as thin lines without markers: markers on
+        // thousands of points only hide the curve.
+        const bool dense = marks.size() > kMaxMarkers;
+        p.setPen(QPen(c, (dense ? 1.0 : 1.8) * scale));
         p.setBrush(Qt::NoBrush);
         p.drawPath(path);
+        if (dense) continue;
         p.setBrush(c);
         for (const auto& q : marks) p.drawEllipse(q, 2.6 * scale, 2.6 * scale);
     }

@@ -30,6 +30,12 @@ struct MeshGeometry {
     /// Lever of the friction force of a pair with arm l in the DTE equation (Eq. 12):
     /// eta l / r1 + (1 - eta)(D - l) / r2, affine in l.
     [[nodiscard]] double lever(double l) const { return eta * l / r1 + (1.0 - eta) * (D - l) / r2; }
+    /// +1 for friction.moment_sign = paper (L_m of Eq. 13 as printed), -1 for physical (Eq. 2).
+    double momentSign = 1.0;
+    /// The friction-moment lever as it enters L_m, momentSign * lever(l) = leverConstant() +
+    /// leverSlope() l. Every dynamic use of the friction moment goes through these two.
+    [[nodiscard]] double leverConstant() const { return momentSign * (1.0 - eta) * D / r2; }
+    [[nodiscard]] double leverSlope() const { return momentSign * (eta / r1 - (1.0 - eta) / r2); }
 };
 [[nodiscard]] MeshGeometry meshGeometry(const Scene& scene);
 

@@ -19,6 +19,12 @@ enum class HillKind { Mathieu, Meissner, Sawtooth };
 /// PerPair: k_i = k~_i (1 + sgn(v_i) beta) at every instant (the first-order form of Eq. 4).
 /// Both agree in single-contact segments and for beta = 0.
 enum class BendingForm { Paper, PerPair };
+/// Sign of the friction moments about the gear centres (docs/model.md, "The sign of the friction
+/// moment"). Paper: L_m of Eqs. (6)-(7) and (13) as printed (the paper's stability figures were
+/// computed with it). Physical: the free-body sign of Eq. (2) and Sec. 2 (in approach the friction
+/// moment aids T1), i.e. L_m with the opposite sign. Only the moments change; the friction force
+/// on the translations (L_mu) and the static analysis (always Eq. 2) are the same in both.
+enum class MomentSign { Paper, Physical };
 
 struct GearBody {
     int teeth = 38;
@@ -54,6 +60,7 @@ struct MeshParams {
 struct FrictionParams {
     double mu = 0.0;    ///< Coulomb friction coefficient
     double beta = 0.0;  ///< friction bending factor beta = beta~ mu (Eq. 5)
+    MomentSign momentSign = MomentSign::Paper;  ///< JSON friction.moment_sign: paper | physical
     bool operator==(const FrictionParams&) const = default;
 };
 
