@@ -1,6 +1,7 @@
 #include "cli_response.h"
 #include "cli_io.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +27,7 @@ Scene gearScene(const SceneOptions& options, const char* command) {
 int runStatic(const StaticCliOptions& o, std::ostream& out) {
     const Scene scene = gearScene(o.scene, "static");
     if (o.samples < 1 || o.samples > 1000000)
-        throw InputError("--samples = " + std::to_string(o.samples) + " is out of range: allowed 1 .. 1000000");
+        throw InputError("--samples = " + std::to_string(o.samples) + ": must be in [1, 1000000]");
     const StaticResult r = staticAnalysis(scene, o.samples);
     std::string s = "phase,k1,k2,l1,l2,dW_friction,dW_no_bending\n";
     for (const auto& p : r.samples)
@@ -53,7 +54,12 @@ int runResponse(const ResponseCliOptions& o, std::ostream& out) {
     spec.rtol = o.rtol;
     if (const auto errors = spec.validate(); !errors.empty()) {
         std::string msg;
-        for (const auto& e : errors) msg += (msg.empty() ? "" : "; ") + std::string("--") + e.path + ": " + e.message;
+        for (const auto& e : errors) {
+            // ResponseSpec fields are named like the flags, with '_' for '-' ("initial" is --du/--dv).
+            std::string flag = e.path == "initial" ? "du/--dv" : e.path;
+            std::replace(flag.begin(), flag.end(), '_', '-');
+            msg += (msg.empty() ? "" : "; ") + std::string("--") + flag + ": " + e.message;
+        }
         throw InputError(msg);
     }
     if (o.csv.empty()) throw InputError("--csv OUT is required");

@@ -1,0 +1,227 @@
+// strutt-cli static and response against their contract (/work/shared/docs/CLI.md): CSV headers,
+// row counts and sampling, consistency of the derived columns, the physics the numbers must show
+// (Eq. 2's deflection signs, growth at the Floquet exponent) and bad input (exit code 2, the
+// message names the flag and the allowed range).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+
+namespace strutt::clitest {
+namespace {
+
+using json = nlohmann::json;
+
+struct Csv {
+    std::vector<std::string> header;
+    std::vector<std::vector<double>> rows;
+    [[nodiscard]] int column(const std::string& name) const {
+        const auto it = std::find(header.begin(), header.end(), name);
+        return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+    }
+};
+
+std::vector<std::string> splitComma(const std::string& line) {
+    std::vector<std::string> parts;
+    std::stringstream ss(line);
+    std::string part;
+    while (std::getline(ss, part, ',')) parts.push_back(part);
+    return parts;
+}
+
+Csv readCsv(const std::filesystem::path& file) {
+    Csv csv;
+    std::ifstream in(file);
+    std::string line;
+    if (!std::getline(in, line)) return csv;
+    csv.header = splitComma(line);
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        for (const auto& cell : splitComma(line)) row.push_back(std::stod(cell));
+        csv.rows.push_back(std::move(row));
+    }
+    return csv;
+}
+
+CliResult runOk(const std::vector<std::string>& args) {
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return r;
+}
+
+// ---- static --------------------------------------------------------------------------------
+
+TEST(CliStatic, HeaderSamplingAndTheSignsOfEquation2) {
+    TempDir dir;
+    const auto file = dir.path() / "static.csv";
+    runOk({"static", "--preset", "liu-parker-table1", "--csv", file.string()});
+    const Csv csv = readCsv(file);
+    ASSERT_EQ(csv.header, (std::vector<std::string>{"phase", "k1", "k2", "l1", "l2", "dW_friction",
+                                                    "dW_no_bending"}));
+    ASSERT_EQ(csv.rows.size(), 500u);  // the default
+    const double gamma = 0.28, c = 1.4;  // Table 1
+    int recess = 0, approach = 0, twin = 0;
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const auto& r = csv.rows[i];
+        ASSERT_EQ(r.size(), 7u);
+        EXPECT_DOUBLE_EQ(r[0], static_cast<double>(i) / 500.0);
+        const double phase = r[0];
+        if (phase < gamma - 1e-9) {  // single contact, pair 1 in recess
+            ++recess;
+            EXPECT_GT(r[1], 0.0);
+            EXPECT_EQ(r[2], 0.0);
+            EXPECT_LT(r[6], -2.5e-7);  // about -0.3 um: friction lowers N1 in recess (Eq. 2)
+            EXPECT_GT(r[6], -3.5e-7);
+        } else if (phase < c - 1.0 + gamma - 1e-9) {  // double contact
+            ++twin;
+            EXPECT_GT(r[1], 0.0);
+            EXPECT_GT(r[2], 0.0);
+        } else {  // single contact, pair 2 in approach
+            ++approach;
+            EXPECT_EQ(r[1], 0.0);
+            EXPECT_GT(r[2], 0.0);
+            EXPECT_GT(r[6], 2.5e-7);
+            EXPECT_LT(r[6], 3.5e-7);
+        }
+    }
+    EXPECT_EQ(recess, 140);
+    EXPECT_EQ(twin, 200);
+    EXPECT_EQ(approach, 160);
+}
+
+TEST(CliStatic, FrictionlessGivesNoDeflectionChangeAndSamplesIsHonoured) {
+    TempDir dir;
+    const auto file = dir.path() / "static.csv";
+    runOk({"static", "--preset", "liu-parker-table1", "--set", "friction.mu=0", "--set",
+           "friction.beta=0", "--samples", "7", "--csv", file.string()});
+    const Csv csv = readCsv(file);
+    ASSERT_EQ(csv.rows.size(), 7u);
+    for (const auto& r : csv.rows) {
+        EXPECT_EQ(r[5], 0.0);
+        EXPECT_EQ(r[6], 0.0);
+    }
+}
+
+// ---- response ------------------------------------------------------------------------------
+
+TEST(CliResponse, LinearTransientGrowsAtTheFloquetExponent) {
+    TempDir dir;
+    const auto file = dir.path() / "response.csv";
+    const std::vector<std::string> scene = {"--preset", "liu-parker-sec5", "--fm", "11.4"};
+    std::vector<std::string> floquet = {"floquet"};
+    floquet.insert(floquet.end(), scene.begin(), scene.end());
+    const json fl = json::parse(runOk(floquet).out);
+    const double sigma = fl["floquet_exponent"];
+    ASSERT_GT(sigma, 0.1);
+
+    std::vector<std::string> args = {"response"};
+    args.insert(args.end(), scene.begin(), scene.end());
+    const int periods = 60, samples = 40;
+    for (const std::string& a : {std::string("--periods"), std::to_string(periods), std::string("--linear"),
+                                 std::string("--du"), std::string("1e-6"), std::string("--samples-per-period"),
+                                 std::to_string(samples), std::string("--csv"), file.string()})
+        args.push_back(a);
+    const json summary = json::parse(runOk(args).out);
+    EXPECT_EQ(summary["status"], "ok");
+    EXPECT_EQ(summary["model"], "linear");
+    const Csv csv = readCsv(file);
+    ASSERT_EQ(csv.rows.size(), static_cast<std::size_t>(periods * samples + 1));
+    // ln max|u| per mesh period over the second half: least-squares slope = sigma.
+    const double T = 1.0 / 11.4;
+    std::map<int, double> peak;
+    for (const auto& r : csv.rows) {
+        const int k = static_cast<int>(r[0] / T + 1e-9);
+        if (k < periods) peak[k] = std::max(peak[k], std::abs(r[1]));
+    }
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int n = 0;
+    for (const auto& [k, p] : peak) {
+        if (k < periods / 2) continue;
+        const double x = k * T, y = std::log(p);
+        sx += x, sy += y, sxx += x * x, sxy += x * y, ++n;
+    }
+    const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    EXPECT_NEAR(slope / sigma, 1.0, 0.01) << "measured " << slope << ", Floquet " << sigma;
+}
+
+TEST(CliResponse, ContactLossColumnsAreConsistent) {
+    TempDir dir;
+    const auto file = dir.path() / "response.csv";
+    const int periods = 30, samples = 25;
+    const double fm = 1835.0;  // Table 1: the primary resonance of rotational mode 1
+    const json summary = json::parse(
+        runOk({"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods",
+               std::to_string(periods), "--samples-per-period", std::to_string(samples), "--du",
+               "2e-5", "--csv", file.string()})
+            .out);
+    EXPECT_EQ(summary["status"], "ok");
+    EXPECT_EQ(summary["model"], "nonlinear");
+    EXPECT_NEAR(summary["period"].get<double>(), 1.0 / fm, 1e-18);
+    const Csv csv = readCsv(file);
+    ASSERT_EQ(csv.header, (std::vector<std::string>{"t", "u", "x1", "y1", "x2", "y2", "c1", "c2",
+                                                    "delta", "mesh_force"}));
+    ASSERT_EQ(csv.rows.size(), static_cast<std::size_t>(periods * samples + 1));
+    int lost = 0;
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const auto& r = csv.rows[i];
+        EXPECT_NEAR(r[0], static_cast<double>(i) / (fm * samples), 1e-15);
+        EXPECT_EQ(r[2], 0.0);  // x1, x2 not integrated without translations
+        EXPECT_EQ(r[4], 0.0);
+        EXPECT_NEAR(r[8], r[1] + r[3] - r[5], 1e-12 * (std::abs(r[1]) + std::abs(r[3]) + std::abs(r[5])));
+        for (const int ci : {6, 7}) EXPECT_TRUE(r[ci] == -1 || r[ci] == 0 || r[ci] == 1) << r[ci];
+        EXPECT_EQ(r[6], r[7]);  // g_i = 0: one separation state for all pairs
+        if (r[6] == 0) {
+            ++lost;
+            EXPECT_EQ(r[9], 0.0);            // no tooth force in the gap
+            EXPECT_LE(r[8], 1e-12);          // ... and the deflection is in the gap [-B, 0]
+            EXPECT_GE(r[8], -1e-4 - 1e-12);
+        } else if (r[6] == 1) {
+            EXPECT_GE(r[8], -1e-12);
+            EXPECT_GE(r[9], 0.0);
+        }
+    }
+    // Kicked well beyond the static deflection (2e-5 m against ~1.3e-6 m), the pair separates.
+    EXPECT_GT(lost, 0);
+    EXPECT_GT(summary["events"].get<int>(), 0);
+}
+
+struct BadResponse {
+    std::vector<std::string> args;
+    std::string flag;
+};
+
+class CliResponseBadInput : public ::testing::TestWithParam<BadResponse> {};
+
+TEST_P(CliResponseBadInput, ExitsWithCode2AndNamesTheFlagAndRange) {
+    TempDir dir;
+    std::vector<std::string> args = GetParam().args;
+    args.push_back("--csv");
+    args.push_back((dir.path() / "out.csv").string());
+    const CliResult r = runCli(args);
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_NE(r.err.find(GetParam().flag), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("must be"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "out.csv"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Flags, CliResponseBadInput,
+    ::testing::Values(
+        BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods", "0"}, "--periods"},
+        BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "-3", "--periods", "2"}, "--fm"},
+        BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods", "2",
+                     "--samples-per-period", "0"}, "--samples-per-period"},
+        BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods", "2",
+                     "--rtol", "1"}, "--rtol"},
+        BadResponse{{"static", "--preset", "liu-parker-table1", "--samples", "0"}, "--samples"}));
+
+}  // namespace
+}  // namespace strutt::clitest
