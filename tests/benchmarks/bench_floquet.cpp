@@ -41,7 +41,7 @@ void monodromy(benchmark::State& state, Method method, double tol, bool friction
         benchmark::DoNotOptimize(m.phi.data());
         err = m.errorEstimate;
     }
-    state.counters["error_estimate"] = err;
+    state.counters["monodromy_error"] = err;
 }
 
 /// Per-cell work of a chart: assemble the system at fm, monodromy, multipliers.

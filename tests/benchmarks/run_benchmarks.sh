@@ -264,7 +264,7 @@ for rd in rounds:
             if name not in per_case:
                 order.append(name)
             per_case.setdefault(name, []).append(
-                (us(m, "real_time"), us(m, "cpu_time"), cv, m.get("error_estimate"),
+                (us(m, "real_time"), us(m, "cpu_time"), cv, m.get("monodromy_error"),
                  m["others"]["max"] or 0))
 
 r_ref = {True: load("ref_friction.json")["spectral_radius"],
