@@ -40,6 +40,23 @@ std::string formatNumber(double v) {
     return os.str();
 }
 
+/// --set mesh.stiffness_table=@FILE: a CSV table (header phase,k1,k2[,k3]) when FILE ends in
+/// .csv, else the JSON object {"phase": [...], "stiffness": [[...], ...]} (or null).
+void setTableFromFile(Scene& scene, const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError("--set mesh.stiffness_table=@" + file + ": cannot read " + file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    try {
+        if (file.size() >= 4 && file.compare(file.size() - 4, 4, ".csv") == 0)
+            scene.mesh.table = stiffnessTableFromCsv(text.str());
+        else
+            applyOverride(scene, "mesh.stiffness_table", text.str());
+    } catch (const SceneError& e) {
+        throw InputError(file + ": " + e.what());
+    }
+}
+
 }  // namespace
 
 Scene loadSceneFromOptions(const SceneOptions& options) {
@@ -52,7 +69,12 @@ Scene loadSceneFromOptions(const SceneOptions& options) {
             const auto eq = kv.find('=');
             if (eq == std::string::npos || eq == 0)
                 throw InputError("--set expects PATH=VALUE, got '" + kv + "'");
-            applyOverride(scene, kv.substr(0, eq), kv.substr(eq + 1));
+            const std::string path = kv.substr(0, eq), value = kv.substr(eq + 1);
+            if (path == "mesh.stiffness_table" && value.starts_with('@')) {
+                setTableFromFile(scene, value.substr(1));
+                continue;
+            }
+            applyOverride(scene, path, value);
         }
     } catch (const SceneError& e) {
         throw InputError(e.what());

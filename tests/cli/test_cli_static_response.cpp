@@ -1,7 +1,7 @@
 // strutt-cli static and response against their contract (/work/shared/docs/CLI.md): CSV headers,
 // row counts and sampling, consistency of the derived columns, the physics the numbers must show
 // (Eq. 2's deflection signs, growth at the Floquet exponent) and bad input (exit code 2, the
-// message names the flag and the allowed range).
+// message names the flag and the allowed range); --set mesh.stiffness_table=@FILE.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -191,6 +191,35 @@ TEST(CliResponse, ContactLossColumnsAreConsistent) {
     // Kicked well beyond the static deflection (2e-5 m against ~1.3e-6 m), the pair separates.
     EXPECT_GT(lost, 0);
     EXPECT_GT(summary["events"].get<int>(), 0);
+}
+
+// ---- --set mesh.stiffness_table=@FILE --------------------------------------------------------
+
+TEST(CliSetTable, CsvAndJsonFilesAreLoadedAndBadOnesNamed) {
+    TempDir dir;
+    const auto csvFile = dir.path() / "table.csv";
+    writeFile(csvFile, "phase,k1,k2\n0,0.6,0.4\n0.5,1.0,0\n1,0.6,0.4\n");
+    const json shown = json::parse(
+        runOk({"show", "--preset", "liu-parker-sec5", "--set", "mesh.stiffness_table=@" + csvFile.string()}).out);
+    const json table = shown["mesh"]["stiffness_table"];
+    EXPECT_EQ(table["phase"], json::parse("[0.0, 0.5, 1.0]"));
+    EXPECT_EQ(table["stiffness"], json::parse("[[0.6, 1.0, 0.6], [0.4, 0.0, 0.4]]"));
+
+    const auto jsonFile = dir.path() / "table.json";
+    writeFile(jsonFile, table.dump());
+    const json again = json::parse(
+        runOk({"show", "--preset", "liu-parker-sec5", "--set", "mesh.stiffness_table=@" + jsonFile.string()}).out);
+    EXPECT_EQ(again["mesh"]["stiffness_table"], table);
+
+    const auto bad = dir.path() / "bad.csv";
+    writeFile(bad, "phase,k1,k2\n0,0.6,0.4\n0.5,1,0,3\n1,0.6,0.4\n");
+    CliResult r = runCli({"show", "--preset", "liu-parker-sec5", "--set", "mesh.stiffness_table=@" + bad.string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find(bad.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;
+    r = runCli({"show", "--preset", "liu-parker-sec5", "--set", "mesh.stiffness_table=@" + (dir.path() / "nope.csv").string()});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("cannot read"), std::string::npos) << r.err;
 }
 
 struct BadResponse {
