@@ -7,6 +7,7 @@
 #include "cli_commands.h"
 #include "cli_plot.h"
 #include "cli_response.h"
+#include "cli_sweep.h"
 #include "cli_work_precision.h"
 
 namespace {
@@ -105,6 +106,24 @@ int main(int argc, char** argv) {
     response->add_option("--dv", responseOpts.dv, "perturbation of u' added to the static solution");
     response->add_option("--csv", responseOpts.csv, "CSV: t,u,x1,y1,x2,y2,c1,c2[,c3],delta,mesh_force")->required();
 
+    SweepCliOptions sweepOpts;
+    auto* sweep = app.add_subcommand("sweep", "speed sweep of the response: u_rms (Eq. 55), extremes, contact loss per fm");
+    addSceneOptions(sweep, sweepOpts.scene);
+    sweep->add_option("--fm", sweepOpts.fm, "speeds A:B:N (N mesh frequencies from A to B, A < B)")->required();
+    sweep->add_option("--direction", sweepOpts.direction, "up | down (default down)");
+    sweep->add_option("--method", sweepOpts.method, "auto | piecewise | reference (default auto)");
+    sweep->add_option("--periods", sweepOpts.periods, "mesh periods per speed (default 300)");
+    sweep->add_option("--window", sweepOpts.window, "measurement window: the last N periods (default 50)");
+    sweep->add_option("--tol", sweepOpts.tol, "piecewise Taylor tolerance (1e-16 .. 1e-4, default 1e-13)");
+    sweep->add_option("--step-norm", sweepOpts.stepNorm, "piecewise ||G|| h per sub-step (0.05 .. 4, default 1)");
+    sweep->add_option("--rtol", sweepOpts.rtol, "reference integrator tolerance (default 1e-10)");
+    sweep->add_option("--samples-per-period", sweepOpts.samplesPerPeriod, "spectrum samples per period (4 .. 4096, default 32)");
+    sweep->add_option("--harmonics", sweepOpts.harmonics, "mesh harmonics in --spectrum (default 6)");
+    sweep->add_option("--csv", sweepOpts.csv, "CSV: fm,u_rms,u_max,u_min,contact_loss_fraction")->required();
+    sweep->add_option("--png", sweepOpts.png, "u_rms against fm (PNG)");
+    sweep->add_option("--details", sweepOpts.details, "CSV per speed: steady-state measures, status, cost");
+    sweep->add_option("--spectrum", sweepOpts.spectrum, "CSV fm,kind,order,frequency,amplitude (harmonic, mode, bin)");
+
     PlotOptions plotOpts;
     auto* plot = app.add_subcommand("plot", "line plot (PNG) of two CSV columns, one curve per group value");
     plot->add_option("--csv", plotOpts.csv, "input CSV with a header row");
@@ -158,6 +177,7 @@ int main(int argc, char** argv) {
         if (*perturbation) return runPerturbation(perturbationOpts, std::cout);
         if (*staticCmd) return runStatic(staticOpts, std::cout);
         if (*response) return runResponse(responseOpts, std::cout);
+        if (*sweep) return runSweepCommand(sweepOpts, std::cout);
     } catch (const InputError& e) {
         std::cerr << "strutt-cli: " << e.what() << '\n';
         return kExitBadInput;

@@ -35,6 +35,7 @@ add_library(strutt_core
   src/work_precision.cpp
   src/tongue.cpp
   src/response.cpp src/static_analysis.cpp
+  src/piecewise_response.cpp src/sweep.cpp
   "${STRUTT_PRESETS_CPP}")
 add_library(strutt::core ALIAS strutt_core)
 target_include_directories(strutt_core PUBLIC

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "piecewise_response.h"
 #include "strutt/mesh.h"
 #include "strutt/model.h"
 
@@ -152,6 +153,21 @@ struct Sundials {
 
 }  // namespace
 
+std::string_view responseMethodName(ResponseMethod method) {
+    switch (method) {
+        case ResponseMethod::Auto: return "auto";
+        case ResponseMethod::Piecewise: return "piecewise";
+        case ResponseMethod::Reference: return "reference";
+    }
+    return "unknown";
+}
+
+std::optional<ResponseMethod> parseResponseMethod(std::string_view name) {
+    for (ResponseMethod m : {ResponseMethod::Auto, ResponseMethod::Piecewise, ResponseMethod::Reference})
+        if (name == responseMethodName(m)) return m;
+    return std::nullopt;
+}
+
 std::string_view responseStatusName(ResponseStatus status) {
     switch (status) {
         case ResponseStatus::Ok: return "ok";
@@ -174,11 +190,98 @@ std::vector<FieldError> ResponseSpec::validate() const {
     if (!(atol >= 0) || !std::isfinite(atol)) e.push_back({"atol", "must be >= 0"});
     if (maxEventsPerPeriod < 1) e.push_back({"max_events_per_period", "must be >= 1"});
     if (maxStalledEvents < 1) e.push_back({"max_stalled_events", "must be >= 1"});
+    if (!(taylorTol >= 1e-16 && taylorTol <= 1e-4)) e.push_back({"taylor_tol", "must be in [1e-16, 1e-4]"});
+    if (!(maxStepNorm >= 0.05 && maxStepNorm <= 4.0)) e.push_back({"max_step_norm", "must be in [0.05, 4]"});
     for (int i = 0; i < 5; ++i)
         if (!std::isfinite(initialDisplacement[i]) || !std::isfinite(initialVelocity[i]))
             e.push_back({"initial", "initial state must be finite"});
     return e;
 }
+
+namespace {
+
+/// Initial state in full-model order (static solution of the mesh-averaged system plus the
+/// perturbation, or as given).
+void initialState(const Scene& scene, const ResponseSpec& spec, double F, double x0[5], double v0[5]) {
+    for (int i = 0; i < 5; ++i) {
+        x0[i] = spec.initialDisplacement[i];
+        v0[i] = spec.initialVelocity[i];
+    }
+    if (spec.initial == InitialKind::StaticPerturbation && F != 0.0) {
+        const double kbar = scene.mesh.kMean;
+        const double ys1 = -F / scene.pinion.ky;
+        const double ys2 = F / scene.gear.ky;
+        x0[kFullU] += F / kbar - ys1 + ys2;
+        x0[kFullY1] += ys1;
+        x0[kFullY2] += ys2;
+    }
+}
+
+ResponseResult simulatePiecewise(const Scene& scene, const GearPairModel& model, const ResponseSpec& spec,
+                                 std::chrono::steady_clock::time_point wall0) {
+    ResponseResult out;
+    out.method = ResponseMethod::Piecewise;
+    out.model = spec.model;
+    if (out.model == ResponseModel::Auto)
+        out.model = scene.effects.contactLoss ? ResponseModel::Nonlinear : ResponseModel::Linear;
+    out.translations = false;
+    out.pairCount = std::min(model.waveform().pairCount, 3);
+    const double T = 1.0 / spec.fm;
+    out.period = T;
+    detail::PiecewiseSettings ps;
+    ps.fm = spec.fm;
+    ps.nonlinear = out.model == ResponseModel::Nonlinear;
+    ps.load = spec.applyLoad.value_or(ps.nonlinear);
+    ps.taylorTol = spec.taylorTol;
+    ps.maxStepNorm = spec.maxStepNorm;
+    ps.samplesPerPeriod = spec.samplesPerPeriod;
+    ps.maxEventsPerPeriod = spec.maxEventsPerPeriod;
+    ps.maxStalledEvents = spec.maxStalledEvents;
+    detail::PiecewisePropagator prop(model, ps);
+    const double F = ps.load ? scene.load.torque / model.geometry().r1 : 0.0;
+    double x0[5], v0[5];
+    initialState(scene, spec, F, x0, v0);
+    prop.setState(x0, v0);
+    const long long spp = spec.samplesPerPeriod;
+    const long long lastSample = static_cast<long long>(std::floor(spec.periods * static_cast<double>(spp) + 1e-9));
+    auto record = [&](double t) {
+        ResponseSample r;
+        r.t = t;
+        prop.getState(r.x, r.v);
+        r.delta = prop.deflection();
+        r.meshForce = prop.meshForce();
+        r.contact.assign(static_cast<std::size_t>(out.pairCount), prop.mode());
+        out.samples.push_back(std::move(r));
+    };
+    record(0.0);
+    const long long wholePeriods = static_cast<long long>(std::ceil(spec.periods - 1e-9));
+    long long recorded = 0;
+    for (long long p = 0; p < wholePeriods; ++p) {
+        const bool ok = prop.advancePeriod([&](int /*k*/, double t) {
+            if (recorded < lastSample) {
+                record(t);
+                ++recorded;
+            }
+        });
+        if (!ok) break;
+    }
+    // A fractional last period is simulated whole; the samples stop at periods * T.
+    out.status = prop.status();
+    out.message = prop.message();
+    out.events = prop.events();
+    out.eventCount = prop.eventCount();
+    out.endTime = out.status == ResponseStatus::Ok ? spec.periods * T : prop.time();
+    while (!out.events.empty() && out.events.back().t > spec.periods * T + 1e-12 * T) {
+        out.events.pop_back();
+        --out.eventCount;
+    }
+    const ResponseCost& c = prop.cost();
+    out.cost = c;
+    out.cost.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return out;
+}
+
+}  // namespace
 
 ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -187,14 +290,28 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
         if (!errors.empty()) throw std::invalid_argument("simulateResponse: " + formatErrors(errors));
     }
     const GearPairModel model(scene);  // validates the scene
+    const bool translations = spec.translations || scene.effects.translations;
+    if (spec.method == ResponseMethod::Piecewise && translations)
+        throw std::invalid_argument("simulateResponse: method piecewise integrates the rotational block only "
+                                    "(translations requested); use method reference");
+    if (spec.method == ResponseMethod::Piecewise) return simulatePiecewise(scene, model, spec, wall0);
+    if (spec.method == ResponseMethod::Auto && !translations) {
+        try {
+            return simulatePiecewise(scene, model, spec, wall0);
+        } catch (const std::runtime_error&) {
+            // Sub-grid too fine for the precomputed maps (e.g. tiny fm with a varying mesh):
+            // the reference integrator takes over.
+        }
+    }
     const MeshGeometry& g = model.geometry();
     const MeshWaveform& w = model.waveform();
 
     ResponseResult out;
+    out.method = ResponseMethod::Reference;
     out.model = spec.model;
     if (out.model == ResponseModel::Auto)
         out.model = scene.effects.contactLoss ? ResponseModel::Nonlinear : ResponseModel::Linear;
-    out.translations = spec.translations || scene.effects.translations;
+    out.translations = translations;
     out.pairCount = std::min(w.pairCount, 3);
     const double T = 1.0 / spec.fm;
     out.period = T;

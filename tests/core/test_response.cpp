@@ -354,6 +354,57 @@ TEST(ResponseContact, NoSeparationEqualsLoadedLinear) {
     EXPECT_EQ(worst, 0.0);  // the same right-hand side and steps
 }
 
+// The tests above run through ResponseMethod::Auto, i.e. the piecewise propagator for the
+// rotational block. The ARKODE path (method reference) keeps its own guarantees: exact impact
+// event count and times, chatter and Zeno statuses, same bounds.
+TEST(ResponseContact, ReferencePathKeepsItsGuarantees) {
+    {
+        const double B = 1e-3, V = 0.01;
+        const Scene s = impactScene(B);
+        const GearPairModel model(s);
+        const double omega = std::sqrt(s.mesh.kMean / model.geometry().Je);
+        ResponseSpec sp;
+        sp.fm = 1.0;
+        sp.periods = 5.0;
+        sp.model = ResponseModel::Nonlinear;
+        sp.initial = InitialKind::Given;
+        sp.initialDisplacement[0] = -B / 2;
+        sp.initialVelocity[0] = -V;
+        sp.method = ResponseMethod::Reference;
+        const ResponseResult r = simulateResponse(s, sp);
+        ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
+        EXPECT_EQ(r.method, ResponseMethod::Reference);
+        std::vector<double> expected;
+        double t = B / (2 * V);
+        for (int k = 0; t < sp.periods; ++k) {
+            expected.push_back(t);
+            t += (k % 2 == 0) ? std::numbers::pi / omega : B / V;
+        }
+        ASSERT_EQ(r.eventCount, static_cast<long long>(expected.size()));
+        double worst = 0;
+        for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, std::abs(r.events[i].t - expected[i]));
+        EXPECT_LT(worst, 1e-9);
+    }
+    {
+        const Scene s = impactScene(1e-12);
+        ResponseSpec sp;
+        sp.fm = 1e-6;
+        sp.periods = 1.0;
+        sp.model = ResponseModel::Nonlinear;
+        sp.initial = InitialKind::Given;
+        sp.initialVelocity[0] = -0.01;
+        sp.method = ResponseMethod::Reference;
+        const ResponseResult r = simulateResponse(s, sp);
+        EXPECT_EQ(r.status, ResponseStatus::EventLimit);
+        EXPECT_EQ(r.eventCount, sp.maxEventsPerPeriod + 1);
+        sp.fm = 1e-3;
+        sp.maxStalledEvents = 1;
+        const ResponseResult z = simulateResponse(s, sp);
+        EXPECT_EQ(z.status, ResponseStatus::Zeno);
+        EXPECT_LE(z.eventCount, 3);
+    }
+}
+
 TEST(ResponseSpecs, InvalidSpecThrows) {
     const Scene s = presetScene("liu-parker-sec5");
     ResponseSpec sp;

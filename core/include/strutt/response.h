@@ -1,6 +1,12 @@
 #pragma once
 // Transient (time-history) response of the gear pair, Eq. (13): linear (all Gamma_i = 1) or
-// nonlinear with contact loss. Event-driven integration with SUNDIALS ARKODE ERKStep:
+// nonlinear with contact loss. Two methods (ResponseSpec::method; docs/response-sweep.md):
+// Piecewise (the default through Auto for the rotational block) marches precomputed exact
+// affine one-step maps on a sub-grid of every mesh segment and locates every contact event on
+// the converged Taylor expansion of the local solution, with a bounded test for double crossings
+// inside a sub-step; Reference is the ARKODE path described next, kept for checks and for runs
+// with the translations x1, x2.
+// Reference: event-driven integration with SUNDIALS ARKODE ERKStep:
 // every mesh segment boundary is a stop time and every contact-state change of a pair a root;
 // the integrator is re-initialised after each, so no discontinuity is stepped over.
 //
@@ -55,6 +61,16 @@ enum class ResponseStatus {
 };
 [[nodiscard]] std::string_view responseStatusName(ResponseStatus status);
 
+/// Integration method of simulateResponse.
+enum class ResponseMethod {
+    Auto,       ///< Piecewise when applicable (rotational block, i.e. no translations), else Reference
+    Piecewise,  ///< exact piecewise propagator: precomputed affine maps on a sub-grid, events located
+                ///< on the converged Taylor expansion of the local solution (docs/response-sweep.md)
+    Reference,  ///< SUNDIALS ARKODE ERKStep with root finding (the slow reference)
+};
+[[nodiscard]] std::string_view responseMethodName(ResponseMethod method);
+[[nodiscard]] std::optional<ResponseMethod> parseResponseMethod(std::string_view name);
+
 /// ARKODE ERK table (names: stages_embedding-order_order).
 enum class ResponseTable {
     Fehlberg78,       ///< ARKODE_FEHLBERG_13_7_8, order 8 (default: cheapest at tight rtol)
@@ -80,6 +96,11 @@ struct ResponseSpec {
     double atol = 0.0;           ///< absolute tolerance (0: rtol * length scale)
     int maxEventsPerPeriod = 1000;
     int maxStalledEvents = 50;
+    ResponseMethod method = ResponseMethod::Auto;
+    /// Piecewise: relative truncation tolerance of the Taylor series (maps and local expansions).
+    double taylorTol = 1e-13;
+    /// Piecewise: largest ||G|| h of one sub-step in the balanced state (sub-grid density).
+    double maxStepNorm = 1.0;
 
     [[nodiscard]] std::vector<FieldError> validate() const;
 };
@@ -100,10 +121,13 @@ struct ContactEvent {
 };
 
 struct ResponseCost {
-    long long steps = 0;
+    long long steps = 0;             ///< integrator steps (Reference) / sub-steps marched (Piecewise)
     long long rhsEvaluations = 0;
     long long restarts = 0;  ///< re-initialisations (segment boundaries + events)
     double seconds = 0.0;
+    long long maps = 0;              ///< Piecewise: affine one-step maps precomputed
+    long long expansions = 0;        ///< Piecewise: local Taylor expansions (events, grazing checks)
+    double errorEstimate = 0.0;      ///< Piecewise: accumulated relative truncation estimate
 };
 
 struct ResponseResult {
@@ -118,6 +142,7 @@ struct ResponseResult {
     std::vector<ContactEvent> events;
     long long eventCount = 0;
     ResponseCost cost;
+    ResponseMethod method = ResponseMethod::Reference;  ///< the method that ran (Auto resolved)
 };
 
 /// Precondition: a valid gear-pair scene; throws std::invalid_argument for an invalid scene or
