@@ -104,6 +104,9 @@ int main(int argc, char** argv) {
     response->add_option("--rtol", responseOpts.rtol, "integrator relative tolerance (default 1e-10)");
     response->add_option("--du", responseOpts.du, "perturbation of u added to the static solution");
     response->add_option("--dv", responseOpts.dv, "perturbation of u' added to the static solution");
+    response->add_option("--method", responseOpts.method, "auto | piecewise | reference (ARKODE; default auto = piecewise)");
+    response->add_option("--tol", responseOpts.tol, "piecewise Taylor tolerance (default 1e-13)");
+    response->add_option("--step-norm", responseOpts.stepNorm, "piecewise ||G|| h per sub-step (default 1)");
     response->add_option("--csv", responseOpts.csv, "CSV: t,u,x1,y1,x2,y2,c1,c2[,c3],delta,mesh_force")->required();
 
     SweepCliOptions sweepOpts;

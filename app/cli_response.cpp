@@ -52,11 +52,19 @@ int runResponse(const ResponseCliOptions& o, std::ostream& out) {
     spec.initialVelocity[0] = o.dv;
     spec.samplesPerPeriod = o.samplesPerPeriod;
     spec.rtol = o.rtol;
+    const auto method = parseResponseMethod(o.method);
+    if (!method) throw InputError("--method = '" + o.method + "': must be one of auto, piecewise, reference");
+    spec.method = *method;
+    spec.taylorTol = o.tol;
+    spec.maxStepNorm = o.stepNorm;
     if (const auto errors = spec.validate(); !errors.empty()) {
         std::string msg;
         for (const auto& e : errors) {
             // ResponseSpec fields are named like the flags, with '_' for '-' ("initial" is --du/--dv).
-            std::string flag = e.path == "initial" ? "du/--dv" : e.path;
+            std::string flag = e.path == "initial"          ? "du/--dv"
+                               : e.path == "taylor_tol"    ? "tol"
+                               : e.path == "max_step_norm" ? "step-norm"
+                                                           : e.path;
             std::replace(flag.begin(), flag.end(), '_', '-');
             msg += (msg.empty() ? "" : "; ") + std::string("--") + flag + ": " + e.message;
         }
@@ -80,6 +88,7 @@ int runResponse(const ResponseCliOptions& o, std::ostream& out) {
     j["status"] = std::string(responseStatusName(r.status));
     if (!r.message.empty()) j["message"] = r.message;
     j["model"] = r.model == ResponseModel::Nonlinear ? "nonlinear" : "linear";
+    j["method"] = std::string(responseMethodName(r.method));
     j["translations"] = r.translations;
     j["period"] = r.period;
     j["end_time"] = r.endTime;
@@ -88,6 +97,11 @@ int runResponse(const ResponseCliOptions& o, std::ostream& out) {
     j["steps"] = r.cost.steps;
     j["rhs_evaluations"] = r.cost.rhsEvaluations;
     j["restarts"] = r.cost.restarts;
+    if (r.method == ResponseMethod::Piecewise) {
+        j["maps"] = r.cost.maps;
+        j["expansions"] = r.cost.expansions;
+        j["error_estimate"] = r.cost.errorEstimate;
+    }
     j["seconds"] = r.cost.seconds;
     out << j.dump(2) << '\n';
     return r.status == ResponseStatus::Ok ? kExitOk : kExitFailure;

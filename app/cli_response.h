@@ -23,7 +23,10 @@ struct ResponseCliOptions {
     bool linear = false;         ///< Gamma_i = 1 (default: contact loss per effects.contact_loss)
     bool noLoad = false;         ///< drop the static load F = T1 / r1
     int samplesPerPeriod = 50;
-    double rtol = 1e-10;
+    double rtol = 1e-10;         ///< reference (ARKODE) relative tolerance
+    std::string method = "auto"; ///< auto | piecewise | reference
+    double tol = 1e-13;          ///< piecewise Taylor truncation tolerance
+    double stepNorm = 1.0;       ///< piecewise ||G|| h per sub-step
     double du = 0.0, dv = 0.0;   ///< perturbation of u and u' added to the static solution
     std::string csv;             ///< t,u,x1,y1,x2,y2,c1,c2[,c3],delta,mesh_force
 };

@@ -222,6 +222,29 @@ TEST(CliSetTable, CsvAndJsonFilesAreLoadedAndBadOnesNamed) {
     EXPECT_NE(r.err.find("cannot read"), std::string::npos) << r.err;
 }
 
+TEST(CliResponse, PiecewiseAndReferenceMethodsAgreeWithContactLoss) {
+    TempDir dir;
+    std::vector<Csv> runs;
+    for (const std::string method : {"piecewise", "reference"}) {
+        const auto file = dir.path() / (method + ".csv");
+        const json summary = json::parse(
+            runOk({"response", "--preset", "liu-parker-table1", "--fm", "2000", "--periods", "40",
+                   "--du", "2e-5", "--samples-per-period", "10", "--method", method, "--csv",
+                   file.string()})
+                .out);
+        EXPECT_EQ(summary["method"], method);
+        EXPECT_GT(summary["events"].get<int>(), 10);  // impacting every period
+        runs.push_back(readCsv(file));
+    }
+    ASSERT_EQ(runs[0].rows.size(), runs[1].rows.size());
+    double scale = 0.0;
+    for (const auto& r : runs[1].rows) scale = std::max(scale, std::abs(r[1]));
+    for (std::size_t i = 0; i < runs[0].rows.size(); ++i) {
+        EXPECT_NEAR(runs[0].rows[i][1], runs[1].rows[i][1], 1e-7 * scale) << "row " << i;
+        EXPECT_EQ(runs[0].rows[i][6], runs[1].rows[i][6]) << "contact state, row " << i;
+    }
+}
+
 struct BadResponse {
     std::vector<std::string> args;
     std::string flag;
@@ -250,6 +273,10 @@ INSTANTIATE_TEST_SUITE_P(
                      "--samples-per-period", "0"}, "--samples-per-period"},
         BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods", "2",
                      "--rtol", "1"}, "--rtol"},
+        BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods", "2",
+                     "--method", "rk4"}, "--method"},
+        BadResponse{{"response", "--preset", "liu-parker-table1", "--fm", "1835", "--periods", "2",
+                     "--tol", "0.5"}, "--tol"},
         BadResponse{{"static", "--preset", "liu-parker-table1", "--samples", "0"}, "--samples"}));
 
 }  // namespace
