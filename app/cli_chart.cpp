@@ -11,34 +11,14 @@
 
 #include "chart_image.h"
 #include "strutt/chart.h"
+#include "strutt/chart_csv.h"
 
 namespace strutt::cli {
 namespace {
 
-std::string gridCsv(const StabilityChart& chart) {
-    std::string s = "x,y,spectral_radius,floquet_exponent,stable\n";
-    for (int iy = 0; iy < chart.y.count; ++iy)
-        for (int ix = 0; ix < chart.x.count; ++ix) {
-            const ChartCell& c = chart.at(ix, iy);
-            s += csvNumber(chart.x.value(ix)) + ',' + csvNumber(chart.y.value(iy)) + ',';
-            if (!c.computed) {
-                s += "nan,nan,\n";
-                continue;
-            }
-            const double r = std::exp(c.logSpectralRadius);
-            s += csvNumber(r) + ',' + csvNumber(c.floquetExponent) + ',' + (c.verdict == Verdict::Unstable ? "0" : "1") + '\n';
-        }
-    return s;
-}
-
-std::string boundaryCsv(const StabilityChart& chart) {
-    std::string s = "curve,x,y\n";
-    for (std::size_t k = 0; k < chart.boundaries.size(); ++k) {
-        const auto& pl = chart.boundaries[k];
-        for (std::size_t i = 0; i < pl.x.size(); ++i) s += std::to_string(k) + ',' + csvNumber(pl.x[i]) + ',' + csvNumber(pl.y[i]) + '\n';
-    }
-    return s;
-}
+// Shared with the GUI's export (strutt/chart_csv.h).
+std::string gridCsv(const StabilityChart& chart) { return chartGridCsv(chart); }
+std::string boundaryCsv(const StabilityChart& chart) { return chartBoundaryCsv(chart); }
 
 /// Perturbation CSV -> two curves (low and high edge) per tongue label, in (fm, y).
 std::vector<OverlayCurve> readOverlay(const std::string& file, const ChartSpec& spec) {

@@ -1,21 +1,148 @@
 // strutt: the desktop GUI. strutt [--preset NAME | FILE.json] [--screenshot OUT.png]
+// Hidden: --measure-latency (event-loop gaps of the GUI thread while a 400 x 200 chart runs).
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QImage>
+#include <QThreadPool>
 #include <QTimer>
+#include <algorithm>
 #include <cstdio>
+#include <vector>
+
+#include <memory>
 
 #include "strutt/ui/main_window.h"
+#include "strutt/ui/stability_chart_view.h"
 
 namespace {
 
 constexpr int kScreenshotTimeoutMs = 300000;
+
+/// Event-loop gaps of the GUI thread: a 1 ms timer records the time between its ticks.
+struct GapRecorder {
+    std::vector<double> gaps;  ///< ms
+    std::vector<double> ends;  ///< end of each gap, ms since start()
+    QElapsedTimer last;
+    QElapsedTimer since;
+    void start() {
+        gaps.clear();
+        ends.clear();
+        last.invalidate();
+        since.start();
+    }
+    void tick() {
+        if (last.isValid()) {
+            gaps.push_back(static_cast<double>(last.nsecsElapsed()) * 1e-6);
+            ends.push_back(static_cast<double>(since.nsecsElapsed()) * 1e-6);
+        }
+        last.start();
+    }
+    /// Prints n, max, p99, p50 and the five largest gaps; returns max.
+    double report(const char* what) const {
+        std::vector<double> sorted = gaps;
+        std::sort(sorted.begin(), sorted.end());
+        const auto quantile = [&](double q) {
+            return sorted.empty() ? 0.0 : sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
+        };
+        const double max = sorted.empty() ? 0.0 : sorted.back();
+        std::printf("%s: %.2f s, event-loop gaps of a 1 ms timer: n = %zu, max = %.2f ms, "
+                    "p99 = %.2f ms, p50 = %.2f ms\n",
+                    what, static_cast<double>(since.elapsed()) / 1000.0, sorted.size(), max,
+                    quantile(0.99), quantile(0.5));
+        std::vector<std::size_t> order(gaps.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return gaps[x] > gaps[y]; });
+        std::printf("  largest gaps (ms @ ms since start):");
+        for (std::size_t i = 0; i < std::min<std::size_t>(5, order.size()); ++i)
+            std::printf(" %.1f@%.0f", gaps[order[i]], ends[order[i]]);
+        std::printf("\n");
+        return max;
+    }
+};
+
+/// Times the paint events of a widget (diagnostics of --measure-latency): the event is
+/// delivered from inside the filter so that its duration can be taken.
+class PaintTimer : public QObject {
+public:
+    using QObject::QObject;
+    std::vector<std::pair<double, double>> paints;  ///< (ms since start, duration ms)
+    QElapsedTimer since;
+
+    void report() const {
+        std::printf("  chart view paints (ms @ ms since start):");
+        for (const auto& paint : paints) std::printf(" %.1f@%.0f", paint.second, paint.first);
+        std::printf("\n");
+    }
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() != QEvent::Paint || m_inside) return false;
+        m_inside = true;
+        QElapsedTimer t;
+        t.start();
+        const double at = static_cast<double>(since.nsecsElapsed()) * 1e-6;
+        QCoreApplication::sendEvent(watched, event);
+        paints.emplace_back(at, static_cast<double>(t.nsecsElapsed()) * 1e-6);
+        m_inside = false;
+        return true;
+    }
+
+private:
+    bool m_inside = false;
+};
+
+/// --measure-latency: the window's 400 x 200 chart runs twice in the background, first at
+/// start-up (window creation, first paints included), then again as after an edit (the preset
+/// reloaded). Each phase lasts until 0.5 s after chartFinished, so the final repaint counts.
+/// Exit code 1 when the rerun's largest gap exceeds 16 ms.
+int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
+    auto* recorder = new GapRecorder;
+    auto* ticker = new QTimer(&app);
+    ticker->setTimerType(Qt::PreciseTimer);
+    ticker->setInterval(1);
+    QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
+    auto* paints = new PaintTimer(&app);
+    window.chartView()->installEventFilter(paints);
+    const QString preset = QString::fromStdString(window.scene().name);
+    int phase = 0;
+    int exitCode = 0;
+    QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&] {
+        QTimer::singleShot(500, &app, [&] {
+            if (phase == 0) {
+                recorder->report("start-up run (window creation included)");
+                paints->report();
+                phase = 1;
+                recorder->start();
+                paints->paints.clear();
+                paints->since.start();
+                window.loadPreset(preset);  // as an edit: the chart reruns in the background
+                return;
+            }
+            const double max = recorder->report("rerun");
+            paints->report();
+            exitCode = max > 16.0 ? 1 : 0;
+            QApplication::exit(exitCode);
+        });
+    });
+    std::printf("chart %d x %d of %s, GUI thread = event loop; %d worker threads\n", 400, 200,
+                qPrintable(preset), QThreadPool::globalInstance()->maxThreadCount());
+    recorder->start();
+    paints->since.start();
+    ticker->start();
+    const int rc = QApplication::exec();
+    delete recorder;
+    return rc;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("strutt"));
+    QApplication::setOrganizationName(QStringLiteral("strutt"));
+    QApplication::setApplicationDisplayName(QStringLiteral("Strutt"));
+    QGuiApplication::setDesktopFileName(QStringLiteral("io.github.strutt.Strutt"));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(
@@ -28,8 +155,13 @@ int main(int argc, char** argv) {
         QStringLiteral("screenshot"),
         QStringLiteral("wait for the chart, save the window as PNG and exit"),
         QStringLiteral("OUT.png"));
+    QCommandLineOption latencyOption(
+        QStringLiteral("measure-latency"),
+        QStringLiteral("run a 400 x 200 chart and report the GUI event-loop gaps (exit 1 above 16 ms)"));
+    latencyOption.setFlags(QCommandLineOption::HiddenFromHelp);
     parser.addOption(presetOption);
     parser.addOption(screenshotOption);
+    parser.addOption(latencyOption);
     parser.addPositionalArgument(QStringLiteral("FILE.json"), QStringLiteral("scene file"));
     parser.process(app);
 
@@ -40,6 +172,8 @@ int main(int argc, char** argv) {
     }
 
     strutt::ui::MainWindow window;
+    const bool batch = parser.isSet(screenshotOption) || parser.isSet(latencyOption);
+    if (parser.isSet(latencyOption)) window.setChartResolution({400, 200});
     const bool loaded = files.size() == 1
                             ? window.openFile(files.front())
                             : window.loadPreset(parser.isSet(presetOption)
@@ -50,6 +184,9 @@ int main(int argc, char** argv) {
         return 2;
     }
     window.show();
+    // A session that crashed left its autosave: offer it (not in the batch modes).
+    if (!batch) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
+    if (parser.isSet(latencyOption)) return measureLatency(app, window);
 
     if (parser.isSet(screenshotOption)) {
         const QString out = parser.value(screenshotOption);

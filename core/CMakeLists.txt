@@ -32,6 +32,7 @@ add_library(strutt_core
   src/scene_paths.cpp
   src/executor.cpp
   src/chart.cpp
+  src/chart_csv.cpp
   src/work_precision.cpp
   src/tongue.cpp
   src/response.cpp src/static_analysis.cpp

@@ -11,6 +11,21 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
 set(CPACK_STRIP_FILES ON)
+set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/strutt/strutt")
+# The body of the Description (the synopsis is CPACK_PACKAGE_DESCRIPTION_SUMMARY).
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
+    "Strutt computes the parametric instability regions (Strutt charts) of a spur\ngear pair with tooth friction (Liu & Parker model) and how it then vibrates:\na desktop design tool (strutt) and a command line interface (strutt-cli).")
+set(CPACK_PACKAGE_FILE_NAME "${CPACK_PACKAGE_NAME}-${PROJECT_VERSION}-${CMAKE_SYSTEM_NAME}-${CMAKE_SYSTEM_PROCESSOR}")
 install(FILES "${PROJECT_SOURCE_DIR}/README.md" DESTINATION share/doc/strutt)
+if(TARGET strutt_ui)
+  # Desktop integration: menu entry (its id matches the AppStream component and the
+  # QGuiApplication::desktopFileName), scalable icon, AppStream metadata.
+  install(FILES "${PROJECT_SOURCE_DIR}/resources/strutt.desktop"
+          DESTINATION share/applications RENAME io.github.strutt.Strutt.desktop)
+  install(FILES "${PROJECT_SOURCE_DIR}/resources/icons/strutt.svg"
+          DESTINATION share/icons/hicolor/scalable/apps)
+  install(FILES "${PROJECT_SOURCE_DIR}/packaging/io.github.strutt.Strutt.metainfo.xml"
+          DESTINATION share/metainfo)
+endif()
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/resources/presets" DESTINATION share/strutt)
 include(CPack)

@@ -17,11 +17,20 @@ add_library(strutt_ui
   src/chart_defaults.cpp
   src/scene_editor.cpp
   src/main_window.cpp
+  src/chart_axis_panel.cpp
+  src/stability_tab.cpp
+  src/session.cpp
+  src/export_dialog.cpp
+  src/exportable_view.cpp src/view_plot.cpp src/mesh_view.cpp src/modes_view.cpp src/accuracy_view.cpp src/response_view.cpp src/sweep_view.cpp
   # Listed so that AUTOMOC finds the Q_OBJECT headers outside src/.
   include/strutt/ui/stability_chart_view.h
+  include/strutt/ui/mesh_view.h include/strutt/ui/modes_view.h include/strutt/ui/accuracy_view.h include/strutt/ui/response_view.h include/strutt/ui/sweep_view.h
   include/strutt/ui/chart_job_runner.h
   include/strutt/ui/scene_editor.h
-  include/strutt/ui/main_window.h)
+  include/strutt/ui/main_window.h
+  include/strutt/ui/chart_axis_panel.h
+  include/strutt/ui/stability_tab.h
+  include/strutt/ui/export_dialog.h)
 add_library(strutt::ui ALIAS strutt_ui)
 set_target_properties(strutt_ui PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 # CMake 3.25 + Ninja does not rerun AUTOMOC in an existing build dir when a Q_OBJECT header is

@@ -8,7 +8,10 @@ add_executable(strutt_ui_tests
   test_chart_render.cpp
   test_chart_view.cpp
   test_job_runner.cpp
-  test_main_window.cpp)
+  test_main_window.cpp
+  test_scene_editor.cpp
+  test_session.cpp
+  test_views.cpp)
 target_link_libraries(strutt_ui_tests PRIVATE strutt::ui Qt6::Test GTest::gtest strutt_warnings)
 target_compile_definitions(strutt_ui_tests PRIVATE
   STRUTT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

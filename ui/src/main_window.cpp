@@ -1,91 +1,167 @@
 #include "strutt/ui/main_window.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTimer>
 #include <QUndoStack>
 #include <cmath>
 #include <exception>
 
 #include "strutt/scene_io.h"
+#include "strutt/scene_paths.h"
+#include "strutt/ui/chart_axis_panel.h"
 #include "strutt/ui/chart_job_runner.h"
+#include "strutt/ui/export_dialog.h"
+#include "strutt/ui/exportable_view.h"
 #include "strutt/ui/scene_editor.h"
+#include "strutt/ui/session.h"
 #include "strutt/ui/stability_chart_view.h"
+#include "strutt/ui/stability_tab.h"
 
 namespace strutt::ui {
 namespace {
 
 constexpr int kDebounceMs = 150;
 constexpr int kProgressSteps = 1000;
+constexpr int kDefaultAutosaveMs = 60 * 1000;
+
+QString verdictText(Verdict verdict) {
+    const auto name = verdictName(verdict);
+    return QString::fromUtf8(name.data(), static_cast<int>(name.size()));
+}
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    qRegisterMetaType<strutt::Scene>();
     m_undoStack = new QUndoStack(this);
     m_editor = new SceneEditor(m_undoStack, this);
-    m_chartView = new StabilityChartView(this);
+    m_stability = new StabilityTab(this);
+    m_tabs = new QTabWidget(this);
+    m_tabs->setObjectName(QStringLiteral("resultTabs"));
+    m_tabs->setDocumentMode(true);
+    m_tabs->addTab(m_stability, tr("Stability"));
+    m_views.push_back({m_stability, m_stability});
     m_runner = new ChartJobRunner(this);
     m_rerunTimer = new QTimer(this);
     m_rerunTimer->setSingleShot(true);
     m_rerunTimer->setInterval(kDebounceMs);
+    m_autosaveTimer = new QTimer(this);
+    m_autosaveTimer->setInterval(kDefaultAutosaveMs);
+    m_autosave = std::make_unique<AutosaveSlot>(AutosaveSlot::defaultDirectory());
 
     auto* splitter = new QSplitter(Qt::Horizontal, this);
+    splitter->setObjectName(QStringLiteral("mainSplitter"));
     splitter->addWidget(m_editor);
-    splitter->addWidget(m_chartView);
+    splitter->addWidget(m_tabs);
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
     splitter->setCollapsible(1, false);
-    splitter->setSizes({300, 900});
+    splitter->setSizes({450, 950});
     setCentralWidget(splitter);
 
     buildMenus();
     buildStatusBar();
 
-    connect(m_editor, &SceneEditor::sceneChanged, this, &MainWindow::scheduleChart);
+    connect(m_editor, &SceneEditor::sceneChanged, this, &MainWindow::onSceneEdited);
     connect(m_editor, &SceneEditor::editRejected, this,
             [this](const QString& message) { setMessage(message); });
+    connect(axisPanel(), &ChartAxisPanel::specChanged, this, &MainWindow::scheduleChart);
     connect(m_rerunTimer, &QTimer::timeout, this, &MainWindow::runChart);
+    connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
     connect(m_runner, &ChartJobRunner::partialReady, this, &MainWindow::onPartial);
     connect(m_runner, &ChartJobRunner::finished, this, &MainWindow::onFinished);
     connect(m_runner, &ChartJobRunner::failed, this, &MainWindow::onFailed);
     connect(m_runner, &ChartJobRunner::progress, this, &MainWindow::onProgress);
-    connect(m_chartView, &StabilityChartView::cellHovered, this, &MainWindow::onCellHovered);
-    connect(m_undoStack, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    connect(m_stability, &StabilityTab::cellHovered, this, &MainWindow::onCellHovered);
+    connect(m_stability, &StabilityTab::cellActivated, this, &MainWindow::onCellActivated);
+    connect(m_undoStack, &QUndoStack::cleanChanged, this, [this] {
+        updateTitle();
+        updateAutosave();
+    });
 
-    resize(1200, 640);
+    resize(1400, 860);
+    m_autosaveTimer->start();
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The children (undo stack, editor) signal while they are destroyed, after our members.
+    disconnect(m_undoStack, nullptr, this, nullptr);
+    disconnect(m_editor, nullptr, this, nullptr);
+    if (!m_crashed) m_autosave->remove();
+}
+
+// --- Result views ---------------------------------------------------------------------------
+
+bool MainWindow::addResultView(QWidget* view, const QString& title) {
+    auto* exportable = dynamic_cast<ExportableView*>(view);
+    if (view == nullptr || exportable == nullptr) {
+        qWarning("MainWindow::addResultView: '%s' is not an ExportableView", qPrintable(title));
+        return false;
+    }
+    m_tabs->addTab(view, title);
+    m_views.push_back({view, exportable});
+    return true;
+}
+
+QList<QWidget*> MainWindow::resultViews() const {
+    QList<QWidget*> out;
+    for (const auto& v : m_views) out.push_back(v.widget);
+    return out;
+}
+
+ExportableView* MainWindow::currentExportableView() const {
+    QWidget* current = m_tabs->currentWidget();
+    for (const auto& v : m_views)
+        if (v.widget == current) return v.exportable;
+    return m_stability;
+}
+
+StabilityChartView* MainWindow::chartView() const { return m_stability->chartView(); }
+ChartAxisPanel* MainWindow::axisPanel() const { return m_stability->axisPanel(); }
+
+// --- Scene and files ------------------------------------------------------------------------
 
 void MainWindow::setChartResolution(ChartResolution resolution) { m_resolution = resolution; }
 
 void MainWindow::setScene(const strutt::Scene& scene) {
     m_undoStack->clear();
+    m_recovered = false;
+    axisPanel()->resetForScene(scene);
     m_editor->setScene(scene);  // emits sceneChanged: schedules the chart
     m_undoStack->setClean();
+    m_autosaveDirty = false;
+    updateAutosave();
     updateTitle();
 }
 
 bool MainWindow::loadPreset(const QString& name) {
+    Scene preset;
     try {
-        setScene(presetScene(name.toStdString()));
-        m_file.clear();
-        updateTitle();
-        return true;
+        preset = presetScene(name.toStdString());
     } catch (const std::exception& e) {
         showError(tr("Unknown preset"), QString::fromStdString(e.what()));
         return false;
     }
+    m_file.clear();
+    setScene(preset);
+    setMessage(tr("Preset %1").arg(name));
+    return true;
 }
 
 bool MainWindow::openFile(const QString& path) {
@@ -101,9 +177,10 @@ bool MainWindow::openFile(const QString& path) {
                   QStringLiteral("%1: %2").arg(path, QString::fromStdString(formatErrors(errors))));
         return false;
     }
+    m_file = QFileInfo(path).absoluteFilePath();
     setScene(loaded);
-    m_file = path;
-    updateTitle();
+    addRecent(m_file);
+    setMessage(tr("Opened %1").arg(path));
     return true;
 }
 
@@ -114,25 +191,267 @@ bool MainWindow::saveFile(const QString& path) {
         showError(tr("Cannot save scene"), QString::fromStdString(e.what()));
         return false;
     }
-    m_file = path;
+    m_file = QFileInfo(path).absoluteFilePath();
+    m_recovered = false;
     m_undoStack->setClean();
+    addRecent(m_file);
+    updateAutosave();
     updateTitle();
     setMessage(tr("Saved %1").arg(path));
     return true;
 }
 
+bool MainWindow::requestOpenFile(const QString& path) {
+    if (!maybeSave(tr("opening %1").arg(QFileInfo(path).fileName()))) return false;
+    return openFile(path);
+}
+
+bool MainWindow::requestPreset(const QString& name) {
+    if (!maybeSave(tr("loading the preset %1").arg(name))) return false;
+    return loadPreset(name);
+}
+
 const strutt::Scene& MainWindow::scene() const { return m_editor->scene(); }
 
+bool MainWindow::isModified() const { return !m_undoStack->isClean() || m_recovered; }
+
 QString MainWindow::statusText() const { return m_statusLabel->text(); }
+
+std::pair<strutt::Scene, double> MainWindow::sceneAtCell(int ix, int iy) const {
+    const StabilityChart& chart = m_stability->chart();
+    Scene s = m_shownScene;
+    double fm = m_shownSpec.fm;
+    const double x = chart.x.value(ix);
+    const double y = chart.y.value(iy);
+    if (chart.x.isFm())
+        fm = x;
+    else
+        setNumericField(s, chart.x.name, x);
+    if (chart.y.isFm())
+        fm = y;
+    else
+        setNumericField(s, chart.y.name, y);
+    return {s, fm};
+}
+
+// --- Session ----------------------------------------------------------------------------------
+
+void MainWindow::setSettingsFile(const QString& iniFile) {
+    m_settingsFile = iniFile;
+    rebuildRecentMenu();
+}
+
+std::unique_ptr<QSettings> MainWindow::settings() const {
+    if (!m_settingsFile.isEmpty())
+        return std::make_unique<QSettings>(m_settingsFile, QSettings::IniFormat);
+    return std::make_unique<QSettings>();
+}
+
+QStringList MainWindow::recentFiles() const {
+    auto s = settings();
+    return RecentFiles::list(*s);
+}
+
+void MainWindow::addRecent(const QString& path) {
+    auto s = settings();
+    RecentFiles::add(*s, path);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    if (m_recentMenu == nullptr) return;
+    m_recentMenu->clear();
+    const QStringList files = recentFiles();
+    int index = 1;
+    for (const QString& file : files) {
+        QAction* action = m_recentMenu->addAction(
+            QStringLiteral("&%1 %2").arg(index++).arg(QFileInfo(file).fileName()), this,
+            [this, file] { requestOpenFile(file); });
+        action->setToolTip(file);
+        action->setStatusTip(file);
+    }
+    if (files.isEmpty()) m_recentMenu->addAction(tr("(none)"))->setEnabled(false);
+    m_recentMenu->addSeparator();
+    m_recentMenu->addAction(tr("Clear list"), this, [this] {
+        auto s = settings();
+        RecentFiles::clear(*s);
+        rebuildRecentMenu();
+    });
+}
+
+bool MainWindow::maybeSave(const QString& action) {
+    if (!isModified()) return true;
+    UnsavedChoice choice = UnsavedChoice::Cancel;
+    if (m_unsavedDecider) {
+        choice = m_unsavedDecider(action);
+    } else {
+        QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                        tr("The scene has unsaved changes. Save them before %1?").arg(action),
+                        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+        box.setDefaultButton(QMessageBox::Save);
+        const int answer = box.exec();
+        choice = answer == QMessageBox::Save      ? UnsavedChoice::Save
+                 : answer == QMessageBox::Discard ? UnsavedChoice::Discard
+                                                  : UnsavedChoice::Cancel;
+    }
+    switch (choice) {
+    case UnsavedChoice::Save: return save();
+    case UnsavedChoice::Discard: return true;
+    case UnsavedChoice::Cancel: return false;
+    }
+    return false;
+}
+
+void MainWindow::setAutosaveDirectory(const QString& dir) {
+    m_autosave->remove();
+    m_autosave = std::make_unique<AutosaveSlot>(dir);
+    m_autosaveDirty = true;
+}
+
+void MainWindow::setAutosaveInterval(int milliseconds) { m_autosaveTimer->start(milliseconds); }
+
+QString MainWindow::autosaveFile() const { return m_autosave->scenePath(); }
+
+bool MainWindow::autosaveNow() {
+    if (m_crashed || !isModified() || !m_autosaveDirty) return false;
+    QString error;
+    if (!m_autosave->write(scene(), m_file, &error)) {
+        setMessage(tr("Autosave failed: %1").arg(error));
+        return false;
+    }
+    m_autosaveDirty = false;
+    return true;
+}
+
+void MainWindow::updateAutosave() {
+    // Saved (or a new scene loaded): nothing to recover any more.
+    if (!isModified() && !m_crashed) {
+        m_autosave->remove();
+        m_autosaveDirty = false;
+    } else {
+        m_autosaveDirty = true;
+    }
+}
+
+bool MainWindow::offerRecovery() {
+    const auto orphans = AutosaveSlot::orphans(m_autosave->directory());
+    if (orphans.isEmpty()) return false;
+    const auto& newest = orphans.front();
+    bool recover = false;
+    if (m_recoveryDecider) {
+        recover = m_recoveryDecider(newest.scenePath, newest.sourceFile);
+    } else {
+        const QString what = newest.sourceFile.isEmpty()
+                                 ? tr("an untitled scene")
+                                 : QFileInfo(newest.sourceFile).fileName();
+        recover = QMessageBox::question(
+                      this, tr("Recover unsaved changes?"),
+                      tr("Strutt did not exit cleanly while editing %1 (autosaved %2). "
+                         "Recover those changes?")
+                          .arg(what, QLocale().toString(newest.modified, QLocale::ShortFormat)),
+                      QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes) ==
+                  QMessageBox::Yes;
+    }
+    bool restored = false;
+    if (recover) {
+        try {
+            const Scene s = loadScene(newest.scenePath.toStdString());
+            if (const auto errors = strutt::validate(s); !errors.empty())
+                throw std::runtime_error(formatErrors(errors));
+            m_file = newest.sourceFile;
+            setScene(s);
+            m_recovered = true;
+            m_autosaveDirty = true;
+            autosaveNow();
+            updateTitle();
+            setMessage(tr("Recovered the autosave of %1").arg(newest.scenePath));
+            restored = true;
+        } catch (const std::exception& e) {
+            showError(tr("Cannot recover"), tr("The autosave %1 cannot be read: %2")
+                                                .arg(newest.scenePath, QString::fromStdString(e.what())));
+        }
+    }
+    for (const auto& orphan : orphans) AutosaveSlot::discard(orphan);
+    return restored;
+}
+
+void MainWindow::simulateCrashForTesting() {
+    m_crashed = true;
+    m_autosaveTimer->stop();
+    m_autosave->abandon();
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave(tr("closing"))) {
+        event->ignore();
+        return;
+    }
+    m_runner->cancel();
+    if (!m_crashed) m_autosave->remove();
+    event->accept();
+}
+
+// --- Export -----------------------------------------------------------------------------------
+
+ExportDialog* MainWindow::createExportDialog() {
+    QList<ExportDialog::Target> targets;
+    int current = 0;
+    for (int i = 0; i < m_views.size(); ++i) {
+        targets.push_back({m_tabs->tabText(m_tabs->indexOf(m_views[i].widget)), m_views[i].exportable});
+        if (m_views[i].widget == m_tabs->currentWidget()) current = i;
+    }
+    QSettings* store = settings().release();
+    auto* dialog = new ExportDialog(targets, current, store, this);
+    store->setParent(dialog);
+    if (!m_file.isEmpty()) {
+        const QFileInfo info(m_file);
+        dialog->setFileName(info.absolutePath() + QLatin1Char('/') + info.completeBaseName() +
+                            QLatin1Char('-') + targets[current].view->exportName() +
+                            QStringLiteral(".png"));
+    }
+    return dialog;
+}
+
+void MainWindow::exportDialog() {
+    ExportDialog* dialog = createExportDialog();
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this,
+            [this, dialog] { setMessage(tr("Exported %1").arg(dialog->fileName())); });
+    dialog->open();
+}
+
+bool MainWindow::copyImage() {
+    const ExportableView* view = currentExportableView();
+    if (!view->hasExportableResult()) {
+        setMessage(tr("Nothing to copy yet: the %1 view has no result").arg(view->exportName()));
+        return false;
+    }
+    auto s = settings();
+    const QImage image =
+        renderExportImage(*view, ExportDialog::rememberedSize(s.get()), ExportDialog::rememberedDpi(s.get()));
+    if (image.isNull()) return false;
+    QApplication::clipboard()->setImage(image);
+    setMessage(tr("Copied the %1 view (%2 x %3 px)").arg(view->exportName()).arg(image.width()).arg(image.height()));
+    return true;
+}
+
+// --- Menus and status bar -------------------------------------------------------------------
 
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open..."), this, &MainWindow::openFileDialog);
     open->setShortcut(QKeySequence::Open);
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recentMenu->setObjectName(QStringLiteral("recentMenu"));
+    connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+    rebuildRecentMenu();
     QAction* saveAction = file->addAction(tr("&Save"), this, &MainWindow::save);
     saveAction->setShortcut(QKeySequence::Save);
     QAction* saveAs = file->addAction(tr("Save &As..."), this, &MainWindow::saveFileAs);
     saveAs->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* exportAction = file->addAction(tr("&Export..."), this, &MainWindow::exportDialog);
+    exportAction->setShortcut(QKeySequence(tr("Ctrl+E")));
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -144,11 +463,14 @@ void MainWindow::buildMenus() {
     redo->setShortcut(QKeySequence::Redo);
     edit->addAction(undo);
     edit->addAction(redo);
+    edit->addSeparator();
+    QAction* copy = edit->addAction(tr("&Copy image"), this, &MainWindow::copyImage);
+    copy->setShortcut(QKeySequence(tr("Ctrl+Shift+C")));
 
     QMenu* presets = menuBar()->addMenu(tr("&Presets"));
     for (const auto& name : presetNames()) {
         const QString preset = QString::fromStdString(name);
-        presets->addAction(preset, this, [this, preset] { loadPreset(preset); });
+        presets->addAction(preset, this, [this, preset] { requestPreset(preset); });
     }
 }
 
@@ -177,6 +499,15 @@ void MainWindow::buildStatusBar() {
     });
 }
 
+// --- Chart ------------------------------------------------------------------------------------
+
+void MainWindow::onSceneEdited(const strutt::Scene& scene) {
+    axisPanel()->setScene(scene);
+    m_autosaveDirty = true;
+    scheduleChart();
+    emit sceneChanged(scene);
+}
+
 void MainWindow::scheduleChart() {
     m_chartCurrent = false;
     m_runner->cancel();
@@ -187,27 +518,33 @@ void MainWindow::scheduleChart() {
 
 void MainWindow::runChart() {
     m_chartScene = scene();
-    const ChartSpec spec = defaultChartSpec(m_chartScene, m_resolution);
-    if (const auto errors = spec.validate(m_chartScene); !errors.empty()) {
+    m_chartSpec = axisPanel()->spec(m_resolution);
+    if (const auto errors = m_chartSpec.validate(m_chartScene); !errors.empty()) {
         onFailed(QString::fromStdString(formatErrors(errors)));
         return;
     }
     m_progressBar->setValue(0);
-    setMessage(tr("Computing %1 x %2 cells...").arg(spec.x.count).arg(spec.y.count));
-    m_runner->start(m_chartScene, spec);
+    setMessage(tr("Computing %1 x %2 cells...").arg(m_chartSpec.x.count).arg(m_chartSpec.y.count));
+    m_runner->start(m_chartScene, m_chartSpec);
 }
 
-void MainWindow::onPartial(const strutt::StabilityChart& chart) { showChart(chart, true); }
+void MainWindow::onPartial(const strutt::StabilityChart& chart) {
+    m_shownScene = m_chartScene;
+    m_shownSpec = m_chartSpec;
+    m_stability->showChart(chart, m_chartScene, true);
+}
 
 void MainWindow::onFinished(const strutt::StabilityChart& chart) {
-    showChart(chart, false);
+    m_shownScene = m_chartScene;
+    m_shownSpec = m_chartSpec;
+    m_stability->showChart(chart, m_chartScene, false);
     setRunning(false);
     m_progressBar->setValue(kProgressSteps);
     m_chartCurrent = chart.status != Status::Cancelled;
     setMessage(tr("Chart: %1 cells in %2 s (boundaries %3 s)")
-                                 .arg(chart.computedCells)
-                                 .arg(chart.seconds, 0, 'f', 2)
-                                 .arg(chart.boundarySeconds, 0, 'f', 2));
+                   .arg(chart.computedCells)
+                   .arg(chart.seconds, 0, 'f', 2)
+                   .arg(chart.boundarySeconds, 0, 'f', 2));
     if (m_chartCurrent) emit chartFinished();
 }
 
@@ -222,10 +559,13 @@ void MainWindow::onProgress(double fraction) {
 }
 
 void MainWindow::onCellHovered(double x, double y, const strutt::ChartCell& cell) {
-    const auto& chart = m_chartView->chart();
+    const auto& chart = m_stability->chart();
+    const bool fm = chart.x.isFm();
+    const double factor = fm ? frequencyFactor(axisPanel()->frequencyUnit(), m_shownScene) : 1.0;
     QString text = QStringLiteral("%1 = %2, %3 = %4: ")
-                       .arg(QString::fromStdString(chart.x.name))
-                       .arg(x, 0, 'g', 5)
+                       .arg(fm && factor != 1.0 ? QStringLiteral("rpm")
+                                                : QString::fromStdString(chart.x.name))
+                       .arg(x * factor, 0, 'g', 5)
                        .arg(QString::fromStdString(chart.y.name))
                        .arg(y, 0, 'g', 5);
     if (!cell.computed)
@@ -233,21 +573,13 @@ void MainWindow::onCellHovered(double x, double y, const strutt::ChartCell& cell
     else
         text += QStringLiteral("\u03c3 = %1 (%2)")
                     .arg(cell.floquetExponent, 0, 'g', 4)
-                    .arg(QString::fromUtf8(verdictName(cell.verdict).data(),
-                                           static_cast<int>(verdictName(cell.verdict).size())));
+                    .arg(verdictText(cell.verdict));
     m_statusLabel->setText(text);
 }
 
-void MainWindow::showChart(const strutt::StabilityChart& chart, bool preview) {
-    const auto& old = m_chartView->chart();
-    const bool sameAxes = old.x.name == chart.x.name && old.x.min == chart.x.min &&
-                          old.x.max == chart.x.max && old.y.name == chart.y.name &&
-                          old.y.min == chart.y.min && old.y.max == chart.y.max;
-    const ChartViewRange range = m_chartView->viewRange();
-    m_chartView->setChart(chart);
-    ChartRenderOptions options = chartOptions(chart, m_chartScene, preview);
-    if (sameAxes) options.viewRange = range;
-    m_chartView->setOptions(options);
+void MainWindow::onCellActivated(int ix, int iy) {
+    const auto [sceneAtPoint, fm] = sceneAtCell(ix, iy);
+    emit pointActivated(sceneAtPoint, fm);
 }
 
 void MainWindow::setRunning(bool running) {
@@ -271,30 +603,29 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 void MainWindow::openFileDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), QString(),
+    if (!maybeSave(tr("opening another scene"))) return;
+    const QString start = m_file.isEmpty() ? QString() : QFileInfo(m_file).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open scene"), start,
                                                       tr("Strutt scenes (*.json);;All files (*)"));
     if (!path.isEmpty()) openFile(path);
 }
 
-void MainWindow::saveFileAs() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), m_file,
-                                                      tr("Strutt scenes (*.json)"));
-    if (!path.isEmpty()) saveFile(path);
+bool MainWindow::saveFileAs() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), m_file,
+                                                tr("Strutt scenes (*.json)"));
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+    return saveFile(path);
 }
 
-void MainWindow::save() {
-    if (m_file.isEmpty())
-        saveFileAs();
-    else
-        saveFile(m_file);
-}
+bool MainWindow::save() { return m_file.isEmpty() ? saveFileAs() : saveFile(m_file); }
 
 void MainWindow::updateTitle() {
     const QString name = m_file.isEmpty() ? QString::fromStdString(scene().name)
                                           : QFileInfo(m_file).fileName();
     setWindowTitle(QStringLiteral("%1%2 - Strutt")
                        .arg(name.isEmpty() ? tr("untitled") : name,
-                            m_undoStack->isClean() ? QString() : QStringLiteral(" *")));
+                            isModified() ? QStringLiteral(" *") : QString()));
 }
 
 }  // namespace strutt::ui

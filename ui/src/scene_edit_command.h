@@ -1,28 +1,45 @@
 #pragma once
-// Undo command for one SceneEditor field.
+// Undo command for one SceneEditor edit: the whole scene before and after (scenes are small
+// value types), so every kind of field undoes the same way.
 
 #include <QUndoCommand>
+#include <utility>
 
+#include "strutt/scene.h"
 #include "strutt/ui/scene_editor.h"
 
 namespace strutt::ui {
 
 class SceneEditCommand final : public QUndoCommand {
 public:
-    SceneEditCommand(SceneEditor* editor, QString path, QString label, double before,
-                     double after)
-        : m_editor(editor), m_path(std::move(path)), m_before(before), m_after(after) {
-        setText(QStringLiteral("Set %1 to %2").arg(label).arg(after));
+    /// Commands with the same key and the same non-zero mergeId merge (one slider drag).
+    SceneEditCommand(SceneEditor* editor, QString text, QString key, int mergeId,
+                     strutt::Scene before, strutt::Scene after)
+        : m_editor(editor),
+          m_key(std::move(key)),
+          m_mergeId(mergeId),
+          m_before(std::move(before)),
+          m_after(std::move(after)) {
+        setText(text);
     }
 
-    void undo() override { m_editor->applyField(m_path, m_before); }
-    void redo() override { m_editor->applyField(m_path, m_after); }
+    void undo() override { m_editor->applyScene(m_before); }
+    void redo() override { m_editor->applyScene(m_after); }
+    [[nodiscard]] int id() const override { return m_mergeId == 0 ? -1 : 1; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* next = dynamic_cast<const SceneEditCommand*>(other);
+        if (next == nullptr || next->m_mergeId != m_mergeId || next->m_key != m_key) return false;
+        m_after = next->m_after;
+        setText(next->text());
+        return true;
+    }
 
 private:
     SceneEditor* m_editor;
-    QString m_path;
-    double m_before;
-    double m_after;
+    QString m_key;
+    int m_mergeId;
+    strutt::Scene m_before;
+    strutt::Scene m_after;
 };
 
 }  // namespace strutt::ui

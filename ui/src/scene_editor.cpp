@@ -1,121 +1,477 @@
 #include "strutt/ui/scene_editor.h"
 
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPalette>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QSlider>
 #include <QUndoStack>
+#include <QRegularExpression>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
 
+#include "number_spin_box.h"
 #include "scene_edit_command.h"
+#include "strutt/scene_paths.h"
 
 namespace strutt::ui {
 namespace {
 
-// Wide enough that a wrong value can be typed and rejected with a message instead of being
-// clamped by the spin box; the allowed ranges are validate()'s.
-constexpr double kSpinMin = -1000.0;
-constexpr double kSpinMax = 1000.0;
-constexpr int kDecimals = 4;
+constexpr int kSliderSteps = 1000;
+const QString kGears = QStringLiteral("Gears");
+const QString kMesh = QStringLiteral("Mesh");
+const QString kFriction = QStringLiteral("Friction");
+const QString kDamping = QStringLiteral("Damping");
+const QString kLoad = QStringLiteral("Load");
+const QString kHill = QStringLiteral("Hill equation");
+
+/// Step of the spin box arrows: about a tenth of the value's magnitude.
+double stepFor(double value, bool integer) {
+    if (integer) return 1.0;
+    if (value == 0.0 || !std::isfinite(value)) return 0.01;
+    return std::pow(10.0, std::floor(std::log10(std::fabs(value))) - 1.0);
+}
 
 }  // namespace
 
+struct SceneEditor::Field {
+    QString path;
+    QString group;
+    QString label;    ///< "Stiffness variation ε"
+    QString tooltip;  ///< symbol, meaning, equation
+    QString siUnit;   ///< "" for dimensionless quantities
+    bool integer = false;
+    bool physical = false;  ///< has an SI unit in SI scenes (dimensionless otherwise)
+    bool hill = false;      ///< Hill scenes only; otherwise gear pairs (zeta: both)
+    bool hasSlider = false;
+    double sliderMin = 0.0;
+    double sliderMax = 1.0;
+    QDoubleSpinBox* spinBox = nullptr;
+    QSlider* slider = nullptr;
+    QLabel* rowLabel = nullptr;
+    QLabel* unitLabel = nullptr;
+    QLabel* groupError = nullptr;
+    QString error;
+
+    [[nodiscard]] double get(const Scene& scene) const {
+        if (path == QStringLiteral("pinion.teeth")) return scene.pinion.teeth;
+        if (path == QStringLiteral("gear.teeth")) return scene.gear.teeth;
+        Scene probe = scene;
+        probe.model = hill ? ModelKind::Hill : (path == QStringLiteral("damping.zeta") ? scene.model
+                                                                                     : ModelKind::GearPair);
+        return numericField(probe, path.toStdString())
+            .value_or(std::numeric_limits<double>::quiet_NaN());
+    }
+    void set(Scene& scene, double value) const {
+        if (path == QStringLiteral("pinion.teeth")) {
+            scene.pinion.teeth = static_cast<int>(value);
+        } else if (path == QStringLiteral("gear.teeth")) {
+            scene.gear.teeth = static_cast<int>(value);
+        } else {
+            const ModelKind model = scene.model;
+            scene.model = hill ? ModelKind::Hill
+                               : (path == QStringLiteral("damping.zeta") ? model
+                                                                          : ModelKind::GearPair);
+            setNumericField(scene, path.toStdString(), value);
+            scene.model = model;
+        }
+    }
+};
+
 SceneEditor::SceneEditor(QUndoStack* undoStack, QWidget* parent)
     : QWidget(parent), m_undoStack(undoStack) {
-    m_fields = {
-        {QStringLiteral("mesh.epsilon"), QStringLiteral("Stiffness variation \u03b5"),
-         QStringLiteral("epsilon = peak-to-peak / mean mesh stiffness, k = k-bar [1 + epsilon (n - c)] "
-                        "(Eq. 5); allowed [0, 1]"),
-         [](Scene& s) -> double& { return s.mesh.epsilon; }},
-        {QStringLiteral("friction.mu"), QStringLiteral("Friction coefficient \u03bc"),
-         QStringLiteral("mu, Coulomb friction coefficient in the friction moments L_m, L_mu (Eq. 13); "
-                        "allowed [0, 1]"),
-         [](Scene& s) -> double& { return s.friction.mu; }},
-        {QStringLiteral("friction.beta"), QStringLiteral("Friction bending \u03b2"),
-         QStringLiteral("beta = beta~ mu, friction bending factor (Eq. 5); allowed [0, 1)"),
-         [](Scene& s) -> double& { return s.friction.beta; }},
-        {QStringLiteral("mesh.contact_ratio"), QStringLiteral("Contact ratio c"),
-         QStringLiteral("c, contact ratio: mean number of tooth pairs in contact (Eq. 5); "
-                        "allowed [1, 3)"),
-         [](Scene& s) -> double& { return s.mesh.contactRatio; }},
-        {QStringLiteral("damping.zeta"), QStringLiteral("Damping ratio \u03b6"),
-         QStringLiteral("zeta, modal damping ratio of every mode (damping matrix C of Eq. 13); "
-                        "allowed [0, 1)"),
-         [](Scene& s) -> double& { return s.damping.zeta; }},
+    buildFields();
+    buildLayout();
+    setScene(m_scene);
+}
+
+SceneEditor::~SceneEditor() = default;
+
+void SceneEditor::buildFields() {
+    const auto add = [this](QString path, QString group, QString label, QString tooltip,
+                            QString siUnit, bool physical) -> Field& {
+        Field f;
+        f.path = std::move(path);
+        f.group = std::move(group);
+        f.label = std::move(label);
+        f.tooltip = std::move(tooltip);
+        f.siUnit = std::move(siUnit);
+        f.physical = physical;
+        m_fields.push_back(std::move(f));
+        return m_fields.back();
+    };
+    const auto slider = [](Field& f, double lo, double hi) {
+        f.hasSlider = true;
+        f.sliderMin = lo;
+        f.sliderMax = hi;
     };
 
-    auto* form = new QFormLayout;
-    for (auto& f : m_fields) {
-        auto* box = new QDoubleSpinBox(this);
-        box->setObjectName(f.path);
-        box->setRange(kSpinMin, kSpinMax);
-        box->setDecimals(kDecimals);
-        box->setSingleStep(f.path == QStringLiteral("mesh.contact_ratio") ? 0.05 : 0.01);
-        box->setKeyboardTracking(false);
-        box->setToolTip(f.tooltip);
-        box->setAccessibleName(f.label);
-        f.spinBox = box;
-        auto* label = new QLabel(f.label, this);
-        label->setToolTip(f.tooltip);
-        label->setBuddy(box);
-        form->addRow(label, box);
-        const QString path = f.path;
-        connect(box, &QDoubleSpinBox::valueChanged, this,
-                [this, path](double value) { onValueChanged(path, value); });
+    for (const QString& body : {QStringLiteral("pinion"), QStringLiteral("gear")}) {
+        const QString i = body == QStringLiteral("pinion") ? QStringLiteral("1") : QStringLiteral("2");
+        const QString who = body == QStringLiteral("pinion") ? tr("pinion") : tr("gear");
+        add(body + QStringLiteral(".teeth"), kGears, tr("Teeth N%1").arg(i),
+            tr("N%1 \u2014 number of teeth of the %2; base pitch p_b = 2\u03c0 r1 / N1 and "
+               "rpm = 60 f_m / N1 (Sec. 2); allowed 6 \u2264 N \u2264 1000")
+                .arg(i, who),
+            QString(), false)
+            .integer = true;
+        add(body + QStringLiteral(".base_radius"), kGears, tr("Base radius r%1").arg(i),
+            tr("r%1 \u2014 base radius of the %2: lever of the mesh force in the rotational "
+               "equations, Eq. (13); allowed r > 0").arg(i, who),
+            QStringLiteral("m"), true);
+        add(body + QStringLiteral(".inertia"), kGears, tr("Inertia J%1").arg(i),
+            tr("J%1 \u2014 polar mass moment of inertia of the %2, mass matrix M of Eq. (13); "
+               "allowed J > 0").arg(i, who),
+            QStringLiteral("kg m\u00b2"), true);
+        add(body + QStringLiteral(".mass"), kGears, tr("Mass m%1").arg(i),
+            tr("m%1 \u2014 mass of the %2 (translations x%1, y%1), mass matrix M of Eq. (13); "
+               "allowed m > 0").arg(i, who),
+            QStringLiteral("kg"), true);
+        add(body + QStringLiteral(".kx"), kGears, tr("Bearing k_x%1").arg(i),
+            tr("k_x%1 \u2014 bearing stiffness of the %2 off the line of action, K_b of "
+               "Eq. (13); allowed k > 0").arg(i, who),
+            QStringLiteral("N/m"), true);
+        add(body + QStringLiteral(".ky"), kGears, tr("Bearing k_y%1").arg(i),
+            tr("k_y%1 \u2014 bearing stiffness of the %2 along the line of action, K_b of "
+               "Eq. (13); allowed k > 0").arg(i, who),
+            QStringLiteral("N/m"), true);
     }
-    m_errorLabel = new QLabel(this);
-    m_errorLabel->setObjectName(QStringLiteral("sceneEditorError"));
-    m_errorLabel->setWordWrap(true);
-    m_errorLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
-    m_errorLabel->hide();
 
-    m_nameLabel = new QLabel(this);
+    add(QStringLiteral("mesh.k_mean"), kMesh, tr("Mean stiffness k\u0304"),
+        tr("k\u0304 \u2014 mean frictionless mesh stiffness, k = k\u0304 [1 + \u03b5 (n \u2212 c)], "
+           "Eq. (5); allowed k\u0304 > 0"),
+        QStringLiteral("N/m"), true);
+    slider(add(QStringLiteral("mesh.epsilon"), kMesh, tr("Stiffness variation \u03b5"),
+               tr("\u03b5 \u2014 mesh stiffness variation (peak-to-peak / mean), Eq. (5); "
+                  "allowed 0 \u2264 \u03b5 \u2264 1"),
+               QString(), false),
+           0.0, 0.5);
+    slider(add(QStringLiteral("mesh.contact_ratio"), kMesh, tr("Contact ratio c"),
+               tr("c \u2014 contact ratio, mean number of tooth pairs in contact, Eq. (5); "
+                  "allowed 1 \u2264 c < 3"),
+               QString(), false),
+           1.0, 2.5);
+    add(QStringLiteral("mesh.alpha"), kMesh, tr("Load share \u03b1"),
+        tr("\u03b1 \u2014 load share of the leaving pair when double contact starts (Fig. 2, "
+           "Eq. 5); allowed 0 \u2264 \u03b1 \u2264 1"),
+        QString(), false);
+    add(QStringLiteral("mesh.gamma"), kMesh, tr("Entry phase \u03b3"),
+        tr("\u03b3 \u2014 mesh phase at which the next pair enters contact (Fig. 2, Eq. 5); "
+           "allowed 0 \u2264 \u03b3 < 1"),
+        QString(), false);
+    add(QStringLiteral("pressure_angle_deg"), kMesh, tr("Pressure angle \u03c6"),
+        tr("\u03c6 \u2014 pressure angle: length of the line of action and the friction "
+           "levers, Eqs. (6)\u2013(7); allowed 10\u00b0 \u2264 \u03c6 \u2264 35\u00b0"),
+        QStringLiteral("\u00b0"), false);
+
+    slider(add(QStringLiteral("friction.mu"), kFriction, tr("Friction coefficient \u03bc"),
+               tr("\u03bc \u2014 Coulomb friction coefficient in the friction moments L_m, L_\u03bc, "
+                  "Eq. (13); allowed 0 \u2264 \u03bc \u2264 1"),
+               QString(), false),
+           0.0, 0.5);
+    slider(add(QStringLiteral("friction.beta"), kFriction, tr("Friction bending \u03b2"),
+               tr("\u03b2 \u2014 friction bending factor \u03b2 = \u03b2\u0303 \u03bc, Eq. (5); "
+                  "allowed 0 \u2264 \u03b2 < 1"),
+               QString(), false),
+           0.0, 0.5);
+
+    slider(add(QStringLiteral("damping.zeta"), kDamping, tr("Damping ratio \u03b6"),
+               tr("\u03b6 \u2014 modal damping ratio of every mode, damping matrix C of Eq. (13); "
+                  "allowed 0 \u2264 \u03b6 < 1"),
+               QString(), false),
+           0.0, 0.2);
+
+    add(QStringLiteral("load.torque"), kLoad, tr("Torque T1"),
+        tr("T1 \u2014 torque on the pinion: static load of the mesh, Eq. (13); allowed T1 \u2265 0"),
+        QStringLiteral("N m"), true);
+    add(QStringLiteral("load.backlash"), kLoad, tr("Backlash B"),
+        tr("B \u2014 backlash: contact loss \u0393_i of Eq. (13) in the nonlinear response; "
+           "allowed B \u2265 0"),
+        QStringLiteral("m"), true);
+
+    const auto hill = [&](QString path, QString label, QString tooltip) {
+        add(std::move(path), kHill, std::move(label), std::move(tooltip), QString(), false).hill =
+            true;
+    };
+    hill(QStringLiteral("hill.a"), tr("a"),
+         tr("a \u2014 constant part of the Hill stiffness k(t); any finite value"));
+    hill(QStringLiteral("hill.q"), tr("q"),
+         tr("q \u2014 amplitude of the periodic part of k(t) (Mathieu: a \u2212 2q cos 2t); any "
+            "finite value"));
+    hill(QStringLiteral("hill.b"), tr("b"),
+         tr("b \u2014 second parameter of the Meissner / sawtooth waveform; any finite value"));
+    hill(QStringLiteral("hill.period"), tr("Period"),
+         tr("period of the sawtooth waveform (Mathieu: \u03c0, Meissner: 2\u03c0); allowed > 0"));
+    hill(QStringLiteral("hill.omega0"), tr("\u03c9\u2080"),
+         tr("\u03c9\u2080 \u2014 reference frequency of the damping term 2\u03b6\u03c9\u2080x'; "
+            "allowed > 0"));
+
+    m_effects = {
+        {QStringLiteral("effects.stiffness_variation"), tr("Stiffness variation"),
+         tr("\u03b5 acts (off: \u03b5 = 0, constant mesh stiffness k\u0304), Eq. (5)"),
+         &Effects::stiffnessVariation},
+        {QStringLiteral("effects.friction_moment"), tr("Friction moments"),
+         tr("L_m and L_\u03bc, the friction force moments and forces, Eq. (13)"),
+         &Effects::frictionMoment},
+        {QStringLiteral("effects.friction_bending"), tr("Friction bending"),
+         tr("\u03b2 acts (off: \u03b2 = 0), Eq. (5)"), &Effects::frictionBending},
+        {QStringLiteral("effects.translations"), tr("Translations"),
+         tr("x1, x2 off the line of action are simulated, Eq. (13)"), &Effects::translations},
+        {QStringLiteral("effects.contact_loss"), tr("Contact loss"),
+         tr("\u0393_i of Eq. (13) in the nonlinear response (backlash B)"), &Effects::contactLoss},
+        {QStringLiteral("effects.damping"), tr("Damping"),
+         tr("modal damping matrix C, Eq. (13)"), &Effects::damping},
+    };
+}
+
+void SceneEditor::buildLayout() {
+    auto* content = new QWidget;
+    auto* contentLayout = new QVBoxLayout(content);
+    contentLayout->setContentsMargins(4, 4, 4, 4);
+
+    m_nameLabel = new QLabel(content);
     m_nameLabel->setObjectName(QStringLiteral("sceneName"));
     m_nameLabel->setWordWrap(true);
     m_nameLabel->setTextFormat(Qt::PlainText);
     QFont bold = m_nameLabel->font();
     bold.setBold(true);
     m_nameLabel->setFont(bold);
-    m_descriptionLabel = new QLabel(this);
+    m_descriptionLabel = new QLabel(content);
     m_descriptionLabel->setWordWrap(true);
     m_descriptionLabel->setTextFormat(Qt::PlainText);
     m_descriptionLabel->setStyleSheet(QStringLiteral("color: #555555;"));
-    auto* hint = new QLabel(tr("Hover the chart to read the Floquet exponent of a cell; "
-                               "wheel zooms, drag pans, double click shows all."),
-                            this);
-    hint->setWordWrap(true);
+    contentLayout->addWidget(m_nameLabel);
+    contentLayout->addWidget(m_descriptionLabel);
+
+    const auto makeSpin = [this](Field& f, QWidget* parent) {
+        auto* box = new NumberSpinBox(parent);
+        box->setObjectName(f.path);
+        box->setToolTip(f.tooltip);
+        box->setAccessibleName(f.label);
+        f.spinBox = box;
+        const QString path = f.path;
+        connect(box, &QDoubleSpinBox::valueChanged, this,
+                [this, path](double value) { editField(path, value); });
+        return box;
+    };
+    const auto makeUnit = [](Field& f, QWidget* parent) {
+        auto* unit = new QLabel(parent);
+        unit->setObjectName(f.path + QStringLiteral(".unit"));
+        unit->setMinimumWidth(34);
+        f.unitLabel = unit;
+        return unit;
+    };
+    const auto makeGroupError = [](QWidget* parent) {
+        auto* label = new QLabel(parent);
+        label->setWordWrap(true);
+        label->setStyleSheet(QStringLiteral("color: #b00020;"));
+        label->hide();
+        return label;
+    };
+
+    // Gears: one row per property, pinion and gear side by side.
+    {
+        auto* group = new QGroupBox(kGears, content);
+        group->setObjectName(QStringLiteral("group.Gears"));
+        auto* grid = new QGridLayout(group);
+        grid->addWidget(new QLabel(tr("<b>Pinion</b>"), group), 0, 1, Qt::AlignHCenter);
+        grid->addWidget(new QLabel(tr("<b>Gear</b>"), group), 0, 2, Qt::AlignHCenter);
+        auto* error = makeGroupError(group);
+        static const char* properties[] = {"teeth", "base_radius", "inertia", "mass", "kx", "ky"};
+        int row = 1;
+        for (const char* property : properties) {
+            Field* pinion = field(QStringLiteral("pinion.") + QLatin1String(property));
+            Field* gear = field(QStringLiteral("gear.") + QLatin1String(property));
+            QString label = pinion->label;
+            label.chop(1);  // "Teeth N1" -> "Teeth N"
+            auto* rowLabel = new QLabel(label, group);
+            rowLabel->setToolTip(pinion->tooltip);
+            pinion->rowLabel = rowLabel;
+            gear->rowLabel = rowLabel;
+            grid->addWidget(rowLabel, row, 0);
+            grid->addWidget(makeSpin(*pinion, group), row, 1);
+            grid->addWidget(makeSpin(*gear, group), row, 2);
+            auto* unit = makeUnit(*pinion, group);
+            gear->unitLabel = unit;
+            grid->addWidget(unit, row, 3);
+            pinion->groupError = error;
+            gear->groupError = error;
+            ++row;
+        }
+        grid->addWidget(error, row, 0, 1, 4);
+        grid->setColumnStretch(1, 1);
+        grid->setColumnStretch(2, 1);
+        contentLayout->addWidget(group);
+        m_gearGroups.push_back(group);
+    }
+
+    const auto addGroup = [&](const QString& title) {
+        auto* group = new QGroupBox(title, content);
+        group->setObjectName(QStringLiteral("group.") + title);
+        auto* grid = new QGridLayout(group);
+        auto* error = makeGroupError(group);
+        int row = 0;
+        for (auto& f : m_fields) {
+            if (f.group != title) continue;
+            auto* rowLabel = new QLabel(f.label, group);
+            rowLabel->setToolTip(f.tooltip);
+            rowLabel->setBuddy(makeSpin(f, group));
+            f.rowLabel = rowLabel;
+            f.groupError = error;
+            grid->addWidget(rowLabel, row, 0);
+            if (f.hasSlider) {
+                auto* box = new QHBoxLayout;
+                auto* slider = new QSlider(Qt::Horizontal, group);
+                slider->setObjectName(f.path + QStringLiteral(".slider"));
+                slider->setRange(0, kSliderSteps);
+                slider->setToolTip(f.tooltip);
+                slider->setMinimumWidth(60);
+                f.slider = slider;
+                const QString path = f.path;
+                connect(slider, &QSlider::sliderPressed, this, [this] { ++m_dragCounter; });
+                connect(slider, &QSlider::valueChanged, this, [this, path](int position) {
+                    if (Field* target = field(path)) onSliderMoved(*target, position);
+                });
+                box->addWidget(slider, 1);
+                box->addWidget(f.spinBox, 0);
+                grid->addLayout(box, row, 1);
+            } else {
+                grid->addWidget(f.spinBox, row, 1);
+            }
+            grid->addWidget(makeUnit(f, group), row, 2);
+            ++row;
+        }
+        if (title == kMesh) {
+            m_bendingForm = new QComboBox(group);
+            m_bendingForm->setObjectName(QStringLiteral("mesh.bending_form"));
+            m_bendingForm->addItem(tr("paper (Eqs. 5, 16)"), static_cast<int>(BendingForm::Paper));
+            m_bendingForm->addItem(tr("per pair (Eq. 4)"), static_cast<int>(BendingForm::PerPair));
+            const QString tip =
+                tr("How \u03b2 enters the double-contact ramp: \u2018paper\u2019 keeps k_m constant "
+                   "in the ramp as Eqs. (5) and (16) print it; \u2018per pair\u2019 applies "
+                   "k_i = k\u0303_i (1 + sgn(v_i) \u03b2) at every instant (first order of Eq. 4)");
+            m_bendingForm->setToolTip(tip);
+            auto* label = new QLabel(tr("Bending form"), group);
+            label->setToolTip(tip);
+            label->setBuddy(m_bendingForm);
+            grid->addWidget(label, row, 0);
+            grid->addWidget(m_bendingForm, row, 1, 1, 2);
+            ++row;
+            connect(m_bendingForm, &QComboBox::activated, this, [this](int index) {
+                editBendingForm(static_cast<BendingForm>(m_bendingForm->itemData(index).toInt()));
+            });
+        }
+        grid->addWidget(error, row, 0, 1, 3);
+        grid->setColumnStretch(1, 1);
+        contentLayout->addWidget(group);
+        return group;
+    };
+    m_hillGroup = addGroup(kHill);  // Hill scenes: first, above Damping
+    m_gearGroups.push_back(addGroup(kMesh));
+    m_gearGroups.push_back(addGroup(kFriction));
+    addGroup(kDamping);
+    m_gearGroups.push_back(addGroup(kLoad));
+
+    {
+        auto* group = new QGroupBox(tr("Effects"), content);
+        group->setObjectName(QStringLiteral("group.Effects"));
+        auto* grid = new QGridLayout(group);
+        int index = 0;
+        for (auto& e : m_effects) {
+            auto* box = new QCheckBox(e.label, group);
+            box->setObjectName(e.path);
+            box->setToolTip(e.tooltip);
+            e.box = box;
+            grid->addWidget(box, index / 2, index % 2);
+            ++index;
+            const QString path = e.path;
+            connect(box, &QCheckBox::toggled, this,
+                    [this, path](bool on) { editEffect(path, on); });
+        }
+        contentLayout->addWidget(group);
+        m_gearGroups.push_back(group);
+    }
+    contentLayout->addStretch(1);
+
+    auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("sceneEditorScroll"));
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
+    m_errorLabel = new QLabel(this);
+    m_errorLabel->setObjectName(QStringLiteral("sceneEditorError"));
+    m_errorLabel->setWordWrap(true);
+    m_errorLabel->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_errorLabel->hide();
 
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(m_nameLabel);
-    layout->addWidget(m_descriptionLabel);
-    layout->addSpacing(8);
-    layout->addLayout(form);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(scroll, 1);
     layout->addWidget(m_errorLabel);
-    layout->addStretch(1);
-    layout->addWidget(hint);
-    setMinimumWidth(260);
-    setMaximumWidth(340);
-    setScene(m_scene);
+    setMinimumWidth(360);
 }
 
 void SceneEditor::setScene(const strutt::Scene& scene) {
+    for (auto& f : m_fields) clearInvalid(f);
+    m_lastError.clear();
+    updateErrorSummary();
+    applyScene(scene);
+}
+
+void SceneEditor::applyScene(const strutt::Scene& scene) {
     m_scene = scene;
-    m_nameLabel->setText(QString::fromStdString(scene.name.empty() ? "untitled scene" : scene.name));
+    showScene();
+    emit sceneChanged(m_scene);
+}
+
+void SceneEditor::showScene() {
+    m_nameLabel->setText(QString::fromStdString(m_scene.name.empty() ? "untitled scene" : m_scene.name));
     // Long descriptions are cut to a few lines; the whole text is the tooltip.
     constexpr int kDescriptionChars = 240;
-    const QString description = QString::fromStdString(scene.description);
+    const QString description = QString::fromStdString(m_scene.description);
     m_descriptionLabel->setText(description.size() > kDescriptionChars
                                     ? description.left(kDescriptionChars) + QStringLiteral("\u2026")
                                     : description);
     m_descriptionLabel->setToolTip(description);
-    m_descriptionLabel->setHidden(scene.description.empty());
+    m_descriptionLabel->setHidden(m_scene.description.empty());
+
+    const bool gearPair = m_scene.model == ModelKind::GearPair;
+    for (auto* group : m_gearGroups) group->setVisible(gearPair);
+    m_hillGroup->setVisible(!gearPair);
+    const bool si = m_scene.units == Units::SI;
     for (auto& f : m_fields) {
-        showValue(f, f.value(m_scene));
-        clearInvalid(f);
-        // A Hill scene has no gear mesh: only its damping ratio is used.
-        f.spinBox->setEnabled(scene.model == ModelKind::GearPair ||
-                              f.path == QStringLiteral("damping.zeta"));
+        // A field the user is correcting keeps the rejected text; the others show the scene.
+        if (f.error.isEmpty()) showValue(f, f.get(m_scene));
+        const QString unit = f.siUnit.isEmpty() || (f.physical && !si) ? QStringLiteral("\u2013")
+                                                                        : f.siUnit;
+        f.unitLabel->setText(unit);
+        f.unitLabel->setToolTip(unit == QStringLiteral("\u2013") ? tr("dimensionless") : QString());
+        bool used = f.hill ? !gearPair : (gearPair || f.path == QStringLiteral("damping.zeta"));
+        // Mathieu and Meissner have their own period (pi, 2 pi); only the sawtooth's is set.
+        if (f.path == QStringLiteral("hill.period")) used = used && m_scene.hill.kind == HillKind::Sawtooth;
+        f.spinBox->setEnabled(used);
     }
-    emit sceneChanged(m_scene);
+    {
+        const QSignalBlocker blocker(m_bendingForm);
+        m_bendingForm->setCurrentIndex(m_bendingForm->findData(static_cast<int>(m_scene.mesh.bendingForm)));
+    }
+    for (auto& e : m_effects) {
+        const QSignalBlocker blocker(e.box);
+        e.box->setChecked(m_scene.effects.*e.member);
+    }
 }
 
 QStringList SceneEditor::fieldPaths() const {
@@ -124,43 +480,115 @@ QStringList SceneEditor::fieldPaths() const {
     return paths;
 }
 
+QStringList SceneEditor::effectPaths() const {
+    QStringList paths;
+    for (const auto& e : m_effects) paths.push_back(e.path);
+    return paths;
+}
+
+QString SceneEditor::groupOf(const QString& path) const {
+    if (const Field* f = field(path)) return f->group;
+    if (path == QStringLiteral("mesh.bending_form")) return kMesh;
+    for (const auto& e : m_effects)
+        if (e.path == path) return tr("Effects");
+    return {};
+}
+
 QDoubleSpinBox* SceneEditor::spinBox(const QString& path) const {
     const Field* f = field(path);
     return f != nullptr ? f->spinBox : nullptr;
 }
 
-QString SceneEditor::errorText() const {
-    return m_errorLabel->isHidden() ? QString() : m_errorLabel->text();
+QSlider* SceneEditor::slider(const QString& path) const {
+    const Field* f = field(path);
+    return f != nullptr ? f->slider : nullptr;
 }
 
-bool SceneEditor::editField(const QString& path, double value) {
+QCheckBox* SceneEditor::effectBox(const QString& path) const {
+    for (const auto& e : m_effects)
+        if (e.path == path) return e.box;
+    return nullptr;
+}
+
+QString SceneEditor::unitOf(const QString& path) const {
+    const Field* f = field(path);
+    if (f == nullptr) return {};
+    const QString text = f->unitLabel->text();
+    return text == QStringLiteral("\u2013") ? QString() : text;
+}
+
+QString SceneEditor::errorText() const {
+    return m_errorLabel->isHidden() ? QString() : m_lastError;
+}
+
+QString SceneEditor::fieldError(const QString& path) const {
+    const Field* f = field(path);
+    return f != nullptr ? f->error : QString();
+}
+
+bool SceneEditor::editField(const QString& path, double value, int mergeId) {
     Field* f = field(path);
     if (f == nullptr) return false;
-    const double before = f->value(m_scene);
-    Scene candidate = m_scene;
-    f->value(candidate) = value;
-    for (const auto& error : strutt::validate(candidate)) {
-        if (QString::fromStdString(error.path) != path) continue;
-        const QString message =
-            QStringLiteral("%1: %2").arg(f->label, QString::fromStdString(error.message));
+    const double before = f->get(m_scene);
+    QString message;
+    if (!std::isfinite(value)) {
+        message = tr("%1 = %2 is not a finite number").arg(path, numberText(value));
+    } else if (f->integer && value != std::floor(value)) {
+        message = tr("%1 = %2 is not a whole number").arg(path, numberText(value));
+    } else {
+        Scene candidate = m_scene;
+        f->set(candidate, value);
+        for (const auto& error : strutt::validate(candidate))
+            if (QString::fromStdString(error.path) == path) {
+                message = QString::fromStdString(error.message);
+                break;
+            }
+    }
+    if (!message.isEmpty()) {
+        message = QStringLiteral("%1: %2").arg(f->label, message);
         showValue(*f, value);
         markInvalid(*f, message);
         emit editRejected(message);
         return false;
     }
+    const bool wasInvalid = !f->error.isEmpty();
     clearInvalid(*f);
-    if (value == before) return true;
-    m_undoStack->push(new SceneEditCommand(this, path, f->label, before, value));
+    if (value == before) {
+        if (wasInvalid) showValue(*f, value);
+        return true;
+    }
+    Scene after = m_scene;
+    f->set(after, value);
+    pushScene(after, tr("Set %1 to %2").arg(f->label, numberText(value)), path, mergeId);
     return true;
 }
 
-void SceneEditor::applyField(const QString& path, double value) {
-    Field* f = field(path);
-    if (f == nullptr) return;
-    f->value(m_scene) = value;
-    showValue(*f, value);
-    clearInvalid(*f);
-    emit sceneChanged(m_scene);
+bool SceneEditor::editEffect(const QString& path, bool on) {
+    for (const auto& e : m_effects) {
+        if (e.path != path) continue;
+        if (m_scene.effects.*e.member == on) return true;
+        Scene after = m_scene;
+        after.effects.*e.member = on;
+        pushScene(after, (on ? tr("Switch on %1") : tr("Switch off %1")).arg(e.label.toLower()),
+                  path, 0);
+        return true;
+    }
+    return false;
+}
+
+void SceneEditor::editBendingForm(strutt::BendingForm form) {
+    if (m_scene.mesh.bendingForm == form) return;
+    Scene after = m_scene;
+    after.mesh.bendingForm = form;
+    pushScene(after,
+              tr("Set bending form to %1")
+                  .arg(form == BendingForm::Paper ? QStringLiteral("paper") : QStringLiteral("per pair")),
+              QStringLiteral("mesh.bending_form"), 0);
+}
+
+void SceneEditor::pushScene(const strutt::Scene& after, const QString& what,
+                            const QString& mergeKey, int mergeId) {
+    m_undoStack->push(new SceneEditCommand(this, what, mergeKey, mergeId, m_scene, after));
 }
 
 SceneEditor::Field* SceneEditor::field(const QString& path) {
@@ -175,25 +603,77 @@ const SceneEditor::Field* SceneEditor::field(const QString& path) const {
     return nullptr;
 }
 
-void SceneEditor::onValueChanged(const QString& path, double value) { editField(path, value); }
-
-void SceneEditor::showValue(Field& field, double value) {
-    const QSignalBlocker blocker(field.spinBox);
-    field.spinBox->setValue(value);
+void SceneEditor::onSliderMoved(Field& f, int position) {
+    // Rounded to the slider's resolution so that a drag gives 0.123, not 0.12300000000000001.
+    const double span = f.sliderMax - f.sliderMin;
+    const double raw = f.sliderMin + span * position / kSliderSteps;
+    const double quantum = span / kSliderSteps;
+    const double value = std::round(std::round(raw / quantum) * quantum * 1e9) / 1e9;
+    editField(f.path, value, f.slider->isSliderDown() ? m_dragCounter : 0);
 }
 
-void SceneEditor::markInvalid(Field& field, const QString& message) {
-    field.spinBox->setStyleSheet(QStringLiteral("QDoubleSpinBox { background: #fde0e0; }"));
-    m_errorLabel->setText(message);
-    m_errorLabel->show();
+void SceneEditor::showValue(Field& f, double value) {
+    if (!std::isfinite(value)) return;
+    {
+        const QSignalBlocker blocker(f.spinBox);
+        f.spinBox->setSingleStep(stepFor(value, f.integer));
+        f.spinBox->setValue(value);
+    }
+    if (f.slider != nullptr && !f.slider->isSliderDown()) {
+        const QSignalBlocker blocker(f.slider);
+        const double t = (value - f.sliderMin) / (f.sliderMax - f.sliderMin);
+        f.slider->setValue(static_cast<int>(std::lround(std::clamp(t, 0.0, 1.0) * kSliderSteps)));
+    }
 }
 
-void SceneEditor::clearInvalid(Field& field) {
-    field.spinBox->setStyleSheet(QString());
-    bool anyInvalid = false;
+void SceneEditor::markInvalid(Field& f, const QString& message) {
+    f.error = message;
+    // A palette, not a style sheet: style sheets replace the native arrow buttons.
+    QPalette red = f.spinBox->palette();
+    red.setColor(QPalette::Base, QColor(0xfd, 0xe0, 0xe0));
+    red.setColor(QPalette::Text, QColor(0xb0, 0x00, 0x20));
+    f.spinBox->setPalette(red);
+    f.spinBox->setProperty("invalid", true);
+    f.spinBox->setToolTip(message + QStringLiteral("\n\n") + f.tooltip);
+    m_lastError = message;
+    updateErrorSummary();
+}
+
+void SceneEditor::clearInvalid(Field& f) {
+    if (f.error.isEmpty()) return;
+    if (m_lastError == f.error) m_lastError.clear();
+    f.error.clear();
+    f.spinBox->setPalette(QPalette());
+    f.spinBox->setProperty("invalid", false);
+    f.spinBox->setToolTip(f.tooltip);
+    updateErrorSummary();
+}
+
+void SceneEditor::updateErrorSummary() {
+    // Each group lists the messages of its invalid fields under its grid; the summary at the
+    // bottom repeats the last rejection while any field is invalid.
+    QString last;
+    QList<QLabel*> labels;
     for (const auto& f : m_fields)
-        anyInvalid = anyInvalid || !f.spinBox->styleSheet().isEmpty();
-    if (!anyInvalid) m_errorLabel->hide();
+        if (f.groupError != nullptr && !labels.contains(f.groupError)) labels.push_back(f.groupError);
+    for (QLabel* label : labels) {
+        QStringList messages;
+        for (const auto& f : m_fields)
+            if (f.groupError == label && !f.error.isEmpty()) messages.push_back(f.error);
+        label->setText(messages.join(QLatin1Char('\n')));
+        label->setVisible(!messages.isEmpty());
+        if (!messages.isEmpty()) last = messages.back();
+    }
+    bool anyInvalid = false;
+    for (const auto& f : m_fields) anyInvalid = anyInvalid || !f.error.isEmpty();
+    if (!anyInvalid) {
+        m_lastError.clear();
+        m_errorLabel->hide();
+        return;
+    }
+    if (m_lastError.isEmpty()) m_lastError = last;
+    m_errorLabel->setText(m_lastError);
+    m_errorLabel->show();
 }
 
 }  // namespace strutt::ui

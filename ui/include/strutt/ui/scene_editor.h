@@ -1,44 +1,78 @@
 #pragma once
-// Editor for the scene parameters a stability study varies most: epsilon, mu, beta, c, zeta.
+// Editor of every scene parameter, grouped as in the paper: gears, mesh, friction, damping,
+// load, effects (and the Hill equation for Hill scenes).
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <functional>
 #include <vector>
 
 #include "strutt/scene.h"
 
+class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
+class QSlider;
 class QUndoStack;
 
 namespace strutt::ui {
 
-/// One QDoubleSpinBox per field. Every accepted edit is a command on the QUndoStack; a value
-/// validate() rejects is not applied and not clamped: the spin box keeps it, marked, and
-/// errorText() names the field and its allowed range until it is corrected. GUI thread only.
+/// One spin box per numeric field (plus a slider for epsilon, mu, beta, c and zeta), a combo
+/// box for the bending form and a check box per effect, in group boxes inside a scroll area.
+/// Units follow scene.units; tooltips name the paper's symbol and equation; the allowed ranges
+/// are those of strutt::validate().
+///
+/// Every accepted edit is one command on the QUndoStack (consecutive steps of one slider drag
+/// merge into one). A value validate() rejects is not applied and not clamped: the field keeps
+/// it, turns red with a message under it naming the field and its allowed range, and
+/// errorText() returns that message until the field is corrected or the scene is replaced.
+/// GUI thread only.
 class SceneEditor : public QWidget {
     Q_OBJECT
 
 public:
     /// The undo stack is not owned and must outlive the editor.
     explicit SceneEditor(QUndoStack* undoStack, QWidget* parent = nullptr);
+    ~SceneEditor() override;
 
     /// Shows a scene without an undo command (loading a file or a preset).
     void setScene(const strutt::Scene& scene);
     [[nodiscard]] const strutt::Scene& scene() const { return m_scene; }
 
-    /// Paths of the edited fields ("mesh.epsilon", ...), in display order.
+    /// Paths of the numeric fields ("pinion.teeth", "mesh.epsilon", ...), in display order.
     [[nodiscard]] QStringList fieldPaths() const;
-    /// The spin box of a field path, or null.
+    /// Paths of the effect switches ("effects.stiffness_variation", ...).
+    [[nodiscard]] QStringList effectPaths() const;
+    /// Group title of a field path ("Gears", "Mesh", ...); empty for an unknown path.
+    [[nodiscard]] QString groupOf(const QString& path) const;
+    /// The spin box of a numeric field path, or null.
     [[nodiscard]] QDoubleSpinBox* spinBox(const QString& path) const;
+    /// The slider of a field that has one (epsilon, mu, beta, c, zeta), or null.
+    [[nodiscard]] QSlider* slider(const QString& path) const;
+    /// The check box of an effect path, or null.
+    [[nodiscard]] QCheckBox* effectBox(const QString& path) const;
+    [[nodiscard]] QComboBox* bendingFormBox() const { return m_bendingForm; }
+    /// The unit shown next to a field ("N/m", "kg", "" for dimensionless quantities).
+    [[nodiscard]] QString unitOf(const QString& path) const;
     /// The message about the last rejected value; empty when every field is valid.
     [[nodiscard]] QString errorText() const;
+    /// The message shown under one field; empty when it is valid.
+    [[nodiscard]] QString fieldError(const QString& path) const;
 
-    /// Edits a field as the user would (undo command, or rejection). Returns whether accepted.
-    bool editField(const QString& path, double value);
-    /// Sets a field without a command; for the undo commands.
-    void applyField(const QString& path, double value);
+    /// Edits a numeric field as the user would (undo command, or rejection). Returns whether
+    /// accepted. mergeId != 0: merges with the previous command of the same field and id (one
+    /// slider drag).
+    bool editField(const QString& path, double value, int mergeId = 0);
+    /// Switches an effect (undo command).
+    bool editEffect(const QString& path, bool on);
+    /// Sets the bending form (undo command).
+    void editBendingForm(strutt::BendingForm form);
+
+    /// Replaces the scene without a command and shows it; for the undo commands.
+    void applyScene(const strutt::Scene& scene);
 
 signals:
     /// The scene changed (edit, undo, redo or setScene).
@@ -47,27 +81,40 @@ signals:
     void editRejected(const QString& message);
 
 private:
-    struct Field {
-        QString path;
-        QString label;
-        QString tooltip;
-        std::function<double&(strutt::Scene&)> value;
-        QDoubleSpinBox* spinBox = nullptr;
-    };
+    struct Field;
 
     [[nodiscard]] Field* field(const QString& path);
     [[nodiscard]] const Field* field(const QString& path) const;
-    void onValueChanged(const QString& path, double value);
+    void buildFields();
+    void buildLayout();
+    void pushScene(const strutt::Scene& after, const QString& what, const QString& mergeKey,
+                   int mergeId);
+    void showScene();
     void showValue(Field& field, double value);
     void markInvalid(Field& field, const QString& message);
     void clearInvalid(Field& field);
+    void updateErrorSummary();
+    void onSliderMoved(Field& field, int position);
 
     QUndoStack* m_undoStack;
     strutt::Scene m_scene;
     std::vector<Field> m_fields;
+    struct Effect {
+        QString path;
+        QString label;
+        QString tooltip;
+        bool strutt::Effects::*member;
+        QCheckBox* box = nullptr;
+    };
+    std::vector<Effect> m_effects;
+    std::vector<QGroupBox*> m_gearGroups;  ///< hidden for Hill scenes
+    QGroupBox* m_hillGroup = nullptr;      ///< shown for Hill scenes only
+    QComboBox* m_bendingForm = nullptr;
     QLabel* m_nameLabel = nullptr;
     QLabel* m_descriptionLabel = nullptr;
     QLabel* m_errorLabel = nullptr;
+    QString m_lastError;
+    int m_dragCounter = 0;
 };
 
 }  // namespace strutt::ui

@@ -1,0 +1,62 @@
+#pragma once
+// The "Stability" tab of the main window: the chart's axis choice above the interactive chart,
+// and the ExportableView adapter of the chart (picture = the renderer's, CSV = the core grid).
+
+#include <QWidget>
+
+#include "strutt/chart.h"
+#include "strutt/scene.h"
+#include "strutt/ui/chart_axis_panel.h"
+#include "strutt/ui/exportable_view.h"
+
+namespace strutt::ui {
+
+class StabilityChartView;
+
+/// Holds the chart in the units of the core (fm in Hz or dimensionless) and shows it in the
+/// unit of the axis panel (fm axis in rpm when chosen). A preview (the coarse pass of a run) is
+/// shown as its computed sub-grid, which paints a sixteenth of the cells. Hover and click are
+/// reported in core units and indices of chart(). GUI thread only.
+class StabilityTab : public QWidget, public ExportableView {
+    Q_OBJECT
+
+public:
+    explicit StabilityTab(QWidget* parent = nullptr);
+
+    [[nodiscard]] ChartAxisPanel* axisPanel() const { return m_axes; }
+    [[nodiscard]] StabilityChartView* chartView() const { return m_view; }
+
+    /// Shows a (partial or finished) chart of scene; keeps the zoom when the axes are unchanged.
+    void showChart(const strutt::StabilityChart& chart, const strutt::Scene& scene, bool preview);
+    /// The chart last shown, in core units.
+    [[nodiscard]] const strutt::StabilityChart& chart() const;
+    [[nodiscard]] bool isPreview() const { return m_preview; }
+
+    // ExportableView
+    [[nodiscard]] QString exportName() const override { return QStringLiteral("stability"); }
+    [[nodiscard]] bool hasExportableResult() const override;
+    void paintExport(QPainter& painter, const QRectF& target) const override;
+    /// chartGridCsv of the chart (the bytes `strutt-cli chart --csv` writes).
+    [[nodiscard]] QString csvText() const override;
+
+signals:
+    /// Cursor over a cell: axis coordinates and the cell, in core units.
+    void cellHovered(double x, double y, const strutt::ChartCell& cell);
+    /// A click on cell (ix, iy) of chart().
+    void cellActivated(int ix, int iy);
+
+private:
+    void refresh();
+    void display(const strutt::StabilityChart& model);
+
+    ChartAxisPanel* m_axes = nullptr;
+    StabilityChartView* m_view = nullptr;
+    strutt::StabilityChart m_chart;  ///< the core chart, unless the view shows it unchanged
+    bool m_viewHoldsModel = false;   ///< chart() is m_view->chart()
+    strutt::Scene m_scene;
+    bool m_preview = false;
+    bool m_hasChart = false;
+    int m_stride = 1;  ///< a preview shows every m_stride-th cell (the coarse pass)
+};
+
+}  // namespace strutt::ui
