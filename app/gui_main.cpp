@@ -5,6 +5,7 @@
 #include <QElapsedTimer>
 #include <QImage>
 #include <QThreadPool>
+#include <QTabWidget>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
@@ -12,7 +13,13 @@
 
 #include <memory>
 
+#include "strutt/ui/accuracy_view.h"
 #include "strutt/ui/main_window.h"
+#include "strutt/ui/mesh_view.h"
+#include "strutt/ui/modes_view.h"
+#include "strutt/ui/response_view.h"
+#include "strutt/ui/result_views.h"
+#include "strutt/ui/sweep_view.h"
 #include "strutt/ui/stability_chart_view.h"
 
 namespace {
@@ -159,6 +166,12 @@ int main(int argc, char** argv) {
         QStringLiteral("measure-latency"),
         QStringLiteral("run a 400 x 200 chart and report the GUI event-loop gaps (exit 1 above 16 ms)"));
     latencyOption.setFlags(QCommandLineOption::HiddenFromHelp);
+    const QCommandLineOption tabOption(
+        QStringLiteral("tab"),
+        QStringLiteral("with --screenshot: the tab to show (stability, response, sweep, mesh, modes, "
+                       "accuracy); its result is computed with the tab's defaults first"),
+        QStringLiteral("NAME"), QStringLiteral("stability"));
+    parser.addOption(tabOption);
     parser.addOption(presetOption);
     parser.addOption(screenshotOption);
     parser.addOption(latencyOption);
@@ -172,6 +185,7 @@ int main(int argc, char** argv) {
     }
 
     strutt::ui::MainWindow window;
+    auto* views = new strutt::ui::ResultViews(&window);  // the result tabs; owned by the window
     const bool batch = parser.isSet(screenshotOption) || parser.isSet(latencyOption);
     if (parser.isSet(latencyOption)) window.setChartResolution({400, 200});
     const bool loaded = files.size() == 1
@@ -190,10 +204,34 @@ int main(int argc, char** argv) {
 
     if (parser.isSet(screenshotOption)) {
         const QString out = parser.value(screenshotOption);
-        QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, out] {
+        const QString tab = parser.value(tabOption).toLower();
+        const auto shoot = [&window, out] {
             const bool saved = window.grab().save(out, "PNG");
             if (!saved) std::fprintf(stderr, "strutt: cannot write %s\n", qPrintable(out));
             QApplication::exit(saved ? 0 : 1);
+        };
+        QObject* view = tab == QLatin1String("response") ? static_cast<QObject*>(views->response())
+                        : tab == QLatin1String("sweep")  ? static_cast<QObject*>(views->sweep())
+                        : tab == QLatin1String("mesh")   ? static_cast<QObject*>(views->mesh())
+                        : tab == QLatin1String("modes")  ? static_cast<QObject*>(views->modes())
+                        : tab == QLatin1String("accuracy") ? static_cast<QObject*>(views->accuracy())
+                                                           : nullptr;
+        if (view == nullptr && tab != QLatin1String("stability")) {
+            std::fprintf(stderr, "strutt: --tab %s: must be one of stability, response, sweep, mesh, modes, accuracy\n",
+                         qPrintable(tab));
+            return 2;
+        }
+        if (view == views->response())
+            QObject::connect(views->response(), &strutt::ui::ResponseView::finished, &app, shoot);
+        else if (view == views->sweep())
+            QObject::connect(views->sweep(), &strutt::ui::SweepView::finished, &app, shoot);
+        else if (view == views->accuracy())
+            QObject::connect(views->accuracy(), &strutt::ui::AccuracyView::finished, &app, shoot);
+        QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, views, view, shoot] {
+            if (view == nullptr) return shoot();
+            window.tabs()->setCurrentWidget(views->tabOf(view));
+            views->run(view);
+            if (view == views->mesh() || view == views->modes()) shoot();  // synchronous
         });
         QTimer::singleShot(kScreenshotTimeoutMs, &app, [] {
             std::fprintf(stderr, "strutt: the chart did not finish in time\n");

@@ -21,6 +21,7 @@ add_library(strutt_ui
   src/stability_tab.cpp
   src/session.cpp
   src/export_dialog.cpp
+  src/result_views.cpp
   src/exportable_view.cpp src/view_plot.cpp src/mesh_view.cpp src/modes_view.cpp src/accuracy_view.cpp src/response_view.cpp src/sweep_view.cpp
   # Listed so that AUTOMOC finds the Q_OBJECT headers outside src/.
   include/strutt/ui/stability_chart_view.h
@@ -30,7 +31,8 @@ add_library(strutt_ui
   include/strutt/ui/main_window.h
   include/strutt/ui/chart_axis_panel.h
   include/strutt/ui/stability_tab.h
-  include/strutt/ui/export_dialog.h)
+  include/strutt/ui/export_dialog.h
+  include/strutt/ui/result_views.h)
 add_library(strutt::ui ALIAS strutt_ui)
 set_target_properties(strutt_ui PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 # CMake 3.25 + Ninja does not rerun AUTOMOC in an existing build dir when a Q_OBJECT header is

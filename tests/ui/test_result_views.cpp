@@ -1,0 +1,154 @@
+// ResultViews: the result tabs beside the chart are wired to the window's scene and chart
+// clicks, and an edit reruns only the tab that is shown (the others when they are shown, and
+// never when their inputs did not change).
+#include <gtest/gtest.h>
+
+#include <QDoubleSpinBox>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include "strutt/model.h"
+#include "strutt/response.h"
+#include "strutt/scene_io.h"
+#include "strutt/scene_paths.h"
+#include "strutt/ui/accuracy_view.h"
+#include "strutt/ui/exportable_view.h"
+#include "strutt/ui/main_window.h"
+#include "strutt/ui/mesh_view.h"
+#include "strutt/ui/modes_view.h"
+#include "strutt/ui/response_view.h"
+#include "strutt/ui/result_views.h"
+#include "strutt/ui/scene_editor.h"
+#include "strutt/ui/sweep_view.h"
+
+namespace strutt::ui::test {
+namespace {
+
+constexpr int kTimeoutMs = 30000;
+
+struct ResultViewsFixture : ::testing::Test {
+    void SetUp() override {
+        window.setSettingsFile(dir.filePath(QStringLiteral("settings.ini")));
+        window.setAutosaveDirectory(dir.filePath(QStringLiteral("autosave")));
+        window.setChartResolution({20, 6});
+        views = new ResultViews(&window);
+        ASSERT_TRUE(window.loadPreset(QStringLiteral("liu-parker-table1")));
+    }
+    QTemporaryDir dir;
+    MainWindow window;
+    ResultViews* views = nullptr;
+};
+
+TEST_F(ResultViewsFixture, EveryResultTabIsAnExportableTabOfTheWindow) {
+    QStringList titles;
+    for (int i = 0; i < window.tabs()->count(); ++i) titles << window.tabs()->tabText(i);
+    EXPECT_EQ(titles, (QStringList{"Stability", "Response", "Sweep", "Mesh", "Modes", "Accuracy"}));
+    for (QObject* v : std::initializer_list<QObject*>{views->response(), views->sweep(), views->mesh(),
+                                                      views->modes(), views->accuracy()}) {
+        QWidget* tab = views->tabOf(v);
+        ASSERT_NE(tab, nullptr);
+        EXPECT_TRUE(window.resultViews().contains(tab));
+        EXPECT_NE(dynamic_cast<ExportableView*>(tab), nullptr);
+    }
+    // Defaults around the first natural frequency (Table 1: f1 = 1835 Hz).
+    EXPECT_NEAR(views->responseFm()->value(), 1835.0, 0.5);
+    EXPECT_NEAR(views->sweepFrom()->value(), 0.6 * 1835.0, 1.0);
+    EXPECT_NEAR(views->sweepTo()->value(), 1.4 * 1835.0, 1.0);
+}
+
+TEST_F(ResultViewsFixture, AnEditRecomputesOnlyTheShownTabAndTheOthersWhenShown) {
+    window.tabs()->setCurrentWidget(views->tabOf(views->mesh()));
+    EXPECT_EQ(views->runCount(views->mesh()), 1);
+    EXPECT_FALSE(views->isStale(views->mesh()));
+    EXPECT_EQ(views->runCount(views->modes()), 0);  // never shown: never computed
+
+    QDoubleSpinBox* mu = window.sceneEditor()->spinBox(QStringLiteral("friction.mu"));
+    ASSERT_NE(mu, nullptr);
+    mu->setValue(0.05);
+    EXPECT_EQ(views->runCount(views->mesh()), 2);  // shown: recomputed at once
+    EXPECT_TRUE(views->isStale(views->modes()));
+    EXPECT_EQ(views->runCount(views->modes()), 0);
+    // The mesh view shows the edited scene's numbers.
+    EXPECT_TRUE(views->mesh()->csvText().startsWith(QStringLiteral("phase,k1,k2,l1,l2,dW_friction,dW_no_bending\n")));
+
+    window.tabs()->setCurrentWidget(views->tabOf(views->modes()));
+    EXPECT_EQ(views->runCount(views->modes()), 1);
+    ASSERT_TRUE(views->modes()->hasExportableResult());
+    const ModalData direct = modalAnalysis(window.scene());
+    EXPECT_TRUE(views->modes()->csvText().contains(QString::number(direct.frequency[0], 'g', 17)) ||
+                views->modes()->csvText().contains(QString::number(direct.frequency[0], 'g', 15)));
+
+    // Back to Mesh and Modes without an edit: nothing reruns.
+    window.tabs()->setCurrentWidget(views->tabOf(views->mesh()));
+    window.tabs()->setCurrentWidget(views->tabOf(views->modes()));
+    EXPECT_EQ(views->runCount(views->mesh()), 2);
+    EXPECT_EQ(views->runCount(views->modes()), 1);
+
+    // While Mesh is shown, an edit and its undo bring the inputs back to what Modes last
+    // computed: Modes is stale, but showing it finds nothing changed and does not rerun.
+    window.tabs()->setCurrentWidget(views->tabOf(views->mesh()));
+    mu->setValue(0.07);
+    window.undoStack()->undo();
+    EXPECT_EQ(views->runCount(views->mesh()), 4);  // shown: ran for the edit and for the undo
+    EXPECT_TRUE(views->isStale(views->modes()));
+    window.tabs()->setCurrentWidget(views->tabOf(views->modes()));
+    EXPECT_FALSE(views->isStale(views->modes()));
+    EXPECT_EQ(views->runCount(views->modes()), 1);
+}
+
+TEST_F(ResultViewsFixture, AChartPointRunsTheTransientThereAndEditsKeepThePoint) {
+    QSignalSpy chart(&window, &MainWindow::chartFinished);
+    ASSERT_TRUE(chart.wait(kTimeoutMs));  // a click lands on a chart that is shown
+    Scene point = window.scene();
+    ASSERT_TRUE(setNumericField(point, "mesh.epsilon", 0.2));  // the default y axis is epsilon
+    QSignalSpy done(views->response(), &ResponseView::finished);
+    views->responsePeriods()->setValue(20);
+    views->showPoint(point, 2000.0);
+    EXPECT_EQ(window.tabs()->currentWidget(), views->tabOf(views->response()));
+    ASSERT_TRUE(done.wait(kTimeoutMs));
+    EXPECT_EQ(views->runCount(views->response()), 1);  // exactly one run for the click
+    ASSERT_TRUE(views->response()->run().has_value());
+    EXPECT_EQ(views->response()->run()->scene.mesh.epsilon, 0.2);
+    EXPECT_EQ(views->response()->run()->spec.fm, 2000.0);
+    EXPECT_EQ(views->response()->run()->spec.periods, 20.0);
+    // The same numbers as a direct core call.
+    const ResponseResult direct =
+        simulateResponse(point, views->response()->specFor(point, 2000.0, 20.0));
+    ASSERT_EQ(direct.samples.size(), views->response()->run()->response.samples.size());
+    EXPECT_EQ(direct.samples.back().x[0], views->response()->run()->response.samples.back().x[0]);
+
+    // An edit reruns it at the same point: mu changes, epsilon stays at the point's value.
+    QDoubleSpinBox* mu = window.sceneEditor()->spinBox(QStringLiteral("friction.mu"));
+    mu->setValue(0.02);
+    ASSERT_TRUE(done.wait(kTimeoutMs));
+    EXPECT_EQ(views->runCount(views->response()), 2);
+    EXPECT_EQ(views->response()->run()->scene.friction.mu, 0.02);
+    EXPECT_EQ(views->response()->run()->scene.mesh.epsilon, 0.2);
+}
+
+TEST_F(ResultViewsFixture, SweepTabRunsItsControlsRangeUpAndDown) {
+    views->sweepFrom()->setValue(1800);
+    views->sweepTo()->setValue(1900);
+    views->sweepCount()->setValue(3);
+    views->sweepPeriods()->setValue(20);
+    QSignalSpy done(views->sweep(), &SweepView::finished);
+    window.tabs()->setCurrentWidget(views->tabOf(views->sweep()));
+    ASSERT_TRUE(done.wait(kTimeoutMs));
+    ASSERT_TRUE(views->sweep()->result().has_value());
+    const auto& r = *views->sweep()->result();
+    EXPECT_EQ(r.spec.fmStart, 1800.0);
+    EXPECT_EQ(r.spec.fmEnd, 1900.0);
+    EXPECT_EQ(r.spec.count, 3);
+    EXPECT_EQ(r.spec.periodsPerSpeed, 20);
+    ASSERT_EQ(r.up.points.size(), 3u);
+    ASSERT_EQ(r.down.points.size(), 3u);
+    EXPECT_EQ(r.up.points.front().fm, 1800.0);
+    EXPECT_EQ(r.down.points.front().fm, 1900.0);
+}
+
+}  // namespace
+}  // namespace strutt::ui::test
