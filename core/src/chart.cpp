@@ -438,6 +438,16 @@ std::vector<FieldError> ChartSpec::validate(const Scene& scene) const {
     return errors;
 }
 
+Scene stabilityInputs(const Scene& scene) {
+    Scene out = scene;
+    const Scene defaults;
+    out.name = defaults.name;
+    out.description = defaults.description;
+    out.load = defaults.load;
+    out.effects.contactLoss = defaults.effects.contactLoss;
+    return out;
+}
+
 StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, const RunControl& control) {
     if (const auto errors = spec.validate(scene); !errors.empty()) throw std::invalid_argument(formatErrors(errors));
     const auto start = Clock::now();

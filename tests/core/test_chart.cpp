@@ -37,6 +37,31 @@ void expectIdentical(const StabilityChart& a, const StabilityChart& b) {
     }
 }
 
+// The fields stabilityInputs() resets are never read by the Floquet analysis: the chart of the
+// Table 1 pair (contact loss on, T1 = 100 N m, B = 0.1 mm) is bit-identical without them.
+TEST(Chart, FieldsOutsideStabilityInputsDoNotChangeTheChart) {
+    const Scene a = presetScene("liu-parker-table1");
+    Scene b = a;
+    b.name = "renamed";
+    b.description = "other";
+    b.load.torque = 0.0;
+    b.load.backlash = 0.5;
+    b.effects.contactLoss = false;
+    EXPECT_EQ(stabilityInputs(a), stabilityInputs(b));
+    Scene c = a;
+    c.friction.mu = 0.11;
+    EXPECT_FALSE(stabilityInputs(a) == stabilityInputs(c));
+    ChartSpec spec;
+    spec.x = parseChartAxis("fm:1000:7000:13");
+    spec.y = parseChartAxis("friction.mu:0:0.2:3");
+    spec.boundaries = false;
+    const StabilityChart ca = computeStabilityChart(a, spec);
+    const StabilityChart cb = computeStabilityChart(b, spec);
+    ASSERT_EQ(ca.cells.size(), cb.cells.size());
+    for (std::size_t i = 0; i < ca.cells.size(); ++i)
+        EXPECT_EQ(ca.cells[i].logSpectralRadius, cb.cells[i].logSpectralRadius) << i;
+}
+
 TEST(Chart, IdenticalForThreadCountsAndWorkOrders) {
     const Scene scene = presetScene("liu-parker-sec5");
     const ChartSpec spec = sec5Spec();

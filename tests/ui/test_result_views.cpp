@@ -130,6 +130,25 @@ TEST_F(ResultViewsFixture, AChartPointRunsTheTransientThereAndEditsKeepThePoint)
     EXPECT_EQ(views->response()->run()->scene.mesh.epsilon, 0.2);
 }
 
+TEST_F(ResultViewsFixture, EditsTheFloquetAnalysisDoesNotReadKeepTheChart) {
+    QSignalSpy chart(&window, &MainWindow::chartFinished);
+    ASSERT_TRUE(chart.wait(kTimeoutMs));
+    ASSERT_TRUE(window.isChartCurrent());
+    window.tabs()->setCurrentWidget(views->tabOf(views->mesh()));
+    const int meshRuns = views->runCount(views->mesh());
+    QDoubleSpinBox* torque = window.sceneEditor()->spinBox(QStringLiteral("load.torque"));
+    ASSERT_NE(torque, nullptr);
+    torque->setValue(150.0);  // transients and the static analysis read it; Floquet does not
+    EXPECT_EQ(window.scene().load.torque, 150.0);
+    EXPECT_TRUE(window.isChartCurrent());                   // no rerun scheduled
+    EXPECT_EQ(views->runCount(views->mesh()), meshRuns + 1);  // the shown mesh tab did rerun
+    QDoubleSpinBox* mu = window.sceneEditor()->spinBox(QStringLiteral("friction.mu"));
+    mu->setValue(0.03);
+    EXPECT_FALSE(window.isChartCurrent());  // mu changes the chart: rerun scheduled
+    ASSERT_TRUE(chart.wait(kTimeoutMs));
+    EXPECT_TRUE(window.isChartCurrent());
+}
+
 TEST_F(ResultViewsFixture, SweepTabRunsItsControlsRangeUpAndDown) {
     views->sweepFrom()->setValue(1800);
     views->sweepTo()->setValue(1900);

@@ -504,7 +504,10 @@ void MainWindow::buildStatusBar() {
 void MainWindow::onSceneEdited(const strutt::Scene& scene) {
     axisPanel()->setScene(scene);
     m_autosaveDirty = true;
-    scheduleChart();
+    // Edits the Floquet analysis never reads (load, backlash, contact loss, name) keep the chart.
+    const bool sameChart = (m_chartCurrent || m_runner->isRunning()) &&
+                           stabilityInputs(scene) == stabilityInputs(m_chartScene);
+    if (!sameChart) scheduleChart();
     emit sceneChanged(scene);
 }
 
