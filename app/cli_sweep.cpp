@@ -124,8 +124,9 @@ int runSweepCommand(const SweepCliOptions& o, std::ostream& out) {
         for (const auto& p : r.points) c.x.push_back(p.fm), c.y.push_back(p.uRms);
         PlotStyle style;
         style.title = "speed sweep: " + (scene.name.empty() ? std::string("scene") : scene.name) + " (Eq. 55)";
-        style.xLabel = "mesh frequency fm";
-        style.yLabel = "u_rms";
+        const bool si = scene.units == Units::SI;
+        style.xLabel = si ? "mesh frequency fm (Hz)" : "mesh frequency fm (dimensionless)";
+        style.yLabel = si ? "RMS DTE u_rms (m)" : "RMS DTE u_rms (dimensionless)";
         std::string err;
         if (!writeLinePlot({c}, style, o.png, &err)) throw InputError(err);
     }
