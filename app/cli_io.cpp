@@ -1,21 +1,15 @@
 #include "cli_io.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 
 #include "cli_commands.h"
+#include "strutt/number_text.h"
 
 namespace strutt::cli {
 
-std::string csvNumber(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
+std::string csvNumber(double v) { return shortestNumberText(v); }
 
 void writeFileAtomically(const std::string& file, const std::string& text) {
     const std::string tmp = file + ".tmp";

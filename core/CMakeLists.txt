@@ -21,6 +21,7 @@ add_library(strutt_core
   src/scene_file.cpp
   src/scene_override.cpp
   src/scene_csv.cpp
+  src/number_text.cpp
   src/mesh.cpp
   src/model.cpp
   src/hill.cpp

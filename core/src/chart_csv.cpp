@@ -1,17 +1,12 @@
 #include "strutt/chart_csv.h"
 
-#include <charconv>
 #include <cmath>
+
+#include "strutt/number_text.h"
 
 namespace strutt {
 
-std::string chartCsvNumber(double v) {
-    if (std::isnan(v)) return "nan";
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-}
+std::string chartCsvNumber(double v) { return shortestNumberText(v); }
 
 std::string chartGridCsv(const StabilityChart& chart) {
     std::string s = "x,y,spectral_radius,floquet_exponent,stable\n";

@@ -4,11 +4,11 @@
 #include "strutt/scene_io.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <utility>
 
 #include "scene_io_detail.h"
+#include "strutt/number_text.h"
 
 namespace strutt {
 
@@ -17,13 +17,7 @@ SceneError::SceneError(std::string path, const std::string& message)
 
 namespace sceneio {
 
-std::string formatNumber(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
+std::string formatNumber(double value) { return shortestNumberText(value); }
 
 std::string joinPath(const std::string& prefix, const std::string& key) {
     return prefix.empty() ? key : prefix + "." + key;

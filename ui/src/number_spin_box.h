@@ -13,14 +13,14 @@
 #include <optional>
 #include <string>
 
+#include "strutt/number_text.h"
+
 namespace strutt::ui {
 
 /// Shortest text that reads back as the same double ('.' decimal point, any locale).
 inline QString numberText(double value) {
     if (!std::isfinite(value)) return QStringLiteral("nan");
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return QString::fromLatin1(buffer, static_cast<int>(result.ptr - buffer));
+    return QString::fromStdString(shortestNumberText(value));
 }
 
 /// Parses '.' or ',' decimals and exponents; nullopt for anything else.

@@ -4,10 +4,10 @@
 #include <QPaintDevice>
 #include <QPainterPath>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "chart_ticks.h"
+#include "strutt/number_text.h"
 
 namespace strutt::ui::detail {
 namespace {
@@ -46,13 +46,7 @@ void rangeFor(const Extent& e, const AxisSpec& spec, double& lo, double& hi) {
 
 }  // namespace
 
-QString csvNumber(double v) {
-    if (std::isnan(v)) return QStringLiteral("nan");
-    if (std::isinf(v)) return v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return QString::fromLatin1(buf, static_cast<int>(r.ptr - buf));
-}
+QString csvNumber(double v) { return QString::fromStdString(shortestNumberText(v)); }
 
 QColor seriesColor(int index) { return kPalette[((index % 8) + 8) % 8]; }
 
