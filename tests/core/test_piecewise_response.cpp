@@ -13,6 +13,7 @@
 #include "strutt/model.h"
 #include "strutt/response.h"
 #include "strutt/scene_io.h"
+#include "response_test_support.h"
 
 namespace strutt {
 namespace {
@@ -155,39 +156,11 @@ TEST(PiecewiseResponse, Sec5ContactLossMatchesReference) {
     EXPECT_LT(g.endState, 1e-7);
 }
 
-// Analytic impact (test_response.cpp): every event time is known in closed form.
+// Analytic impact (response_test_support.h): every event time is known in closed form.
 TEST(PiecewiseResponse, AnalyticImpactTimes) {
-    Scene s = presetScene("liu-parker-sec5");
-    s.friction.mu = 0;
-    s.friction.beta = 0;
-    s.mesh.epsilon = 0;
-    for (GearBody* b : {&s.pinion, &s.gear}) {
-        const double w2 = b->ky / b->mass;
-        b->mass = 1e12;
-        b->ky = b->kx = w2 * 1e12;
-    }
-    s.effects.damping = false;
-    s.effects.contactLoss = true;
-    s.load.torque = 0;
-    const double B = 1e-3, V = 0.01;
-    s.load.backlash = B;
-    const GearPairModel model(s);
-    const double omega = std::sqrt(s.mesh.kMean / model.geometry().Je);
-    ResponseSpec sp;
-    sp.fm = 1.0;
-    sp.periods = 5.0;
-    sp.model = ResponseModel::Nonlinear;
-    sp.initial = InitialKind::Given;
-    sp.initialDisplacement[0] = -B / 2;
-    sp.initialVelocity[0] = -V;
+    const auto [s, sp, expected] = responsetest::analyticImpact(1e-3, 0.01);
     const ResponseResult r = run(s, sp, ResponseMethod::Piecewise);
     ASSERT_EQ(r.status, ResponseStatus::Ok);
-    std::vector<double> expected;
-    double t = B / (2 * V);
-    for (int k = 0; t < sp.periods; ++k) {
-        expected.push_back(t);
-        t += (k % 2 == 0) ? std::numbers::pi / omega : B / V;
-    }
     ASSERT_EQ(r.eventCount, static_cast<long long>(expected.size()));
     double worst = 0;
     for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, std::abs(r.events[i].t - expected[i]));

@@ -12,6 +12,7 @@
 #include "strutt/model.h"
 #include "strutt/response.h"
 #include "strutt/scene_io.h"
+#include "response_test_support.h"
 
 namespace strutt {
 namespace {
@@ -148,45 +149,11 @@ TEST(ResponseLinear, EnergyConservedWithConstantStiffness) {
     EXPECT_LT(worst, 1e-8);
 }
 
-// Impact scene: constant stiffness, no load, no damping, no friction; y1, y2 on huge masses so
-// that they stay ~0 (|y| ~ P / k_y ~ 1e-15 of B) and delta = u: a single DOF J_e u'' = -P(u).
-Scene impactScene(double backlash) {
-    Scene s = sec5Frictionless(0.0);
-    for (GearBody* b : {&s.pinion, &s.gear}) {
-        const double w2 = b->ky / b->mass;
-        b->mass = 1e12;
-        b->ky = b->kx = w2 * 1e12;
-    }
-    s.effects.damping = false;
-    s.effects.contactLoss = true;
-    s.load.torque = 0;
-    s.load.backlash = backlash;
-    return s;
-}
-
-// (d) Analytic impact: start mid-gap moving towards back contact with speed V. Free flight
-// B/2V, back contact for pi/omega (omega^2 = k-bar / J_e), flight B/V, drive contact pi/omega,
-// flight B/V, ... Every event time is known; the count is exact.
+// (d) Analytic impact (response_test_support.h): every event time is known; the count is exact.
 TEST(ResponseContact, AnalyticImpactEventCountIsExact) {
-    const double B = 1e-3, V = 0.01;
-    const Scene s = impactScene(B);
-    const GearPairModel model(s);
-    const double omega = std::sqrt(s.mesh.kMean / model.geometry().Je);
-    ResponseSpec sp;
-    sp.fm = 1.0;
-    sp.periods = 5.0;
-    sp.model = ResponseModel::Nonlinear;
-    sp.initial = InitialKind::Given;
-    sp.initialDisplacement[0] = -B / 2;
-    sp.initialVelocity[0] = -V;
+    const auto [s, sp, expected] = responsetest::analyticImpact(1e-3, 0.01);
     const ResponseResult r = simulateResponse(s, sp);
     ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
-    std::vector<double> expected;
-    double t = B / (2 * V);
-    for (int k = 0; t < sp.periods; ++k) {
-        expected.push_back(t);
-        t += (k % 2 == 0) ? std::numbers::pi / omega : B / V;
-    }
     std::printf("[response] impact: %lld events (expected %zu)\n", r.eventCount, expected.size());
     ASSERT_EQ(r.eventCount, static_cast<long long>(expected.size()));
     const int sequence[4][2] = {{0, -1}, {-1, 0}, {0, 1}, {1, 0}};
@@ -242,7 +209,7 @@ TEST(ResponseContact, SeparatesWithoutPenetration) {
 // (e) Chatter: backlash 1e-12 with fast contact cycles. With the default event cap the run ends
 // with a status in bounded time even when a mesh period holds ~1e7 events.
 TEST(ResponseContact, ChatterEndsWithStatus) {
-    const Scene s = impactScene(1e-12);
+    const Scene s = responsetest::impactScene(1e-12);
     ResponseSpec sp;
     sp.fm = 1e-6;  // one period of 1e6 time units: ~8.5e6 contact cycles
     sp.periods = 1.0;
@@ -310,7 +277,7 @@ TEST(ResponseLinear, TranslationsDoNotFeedBack) {
 // the accumulation window 1e-12 T at fm = 1e-3: with maxStalledEvents = 1 the first such pair
 // of events ends the run as Zeno (t ~ B / 2V + pi / omega + ..., well before the end).
 TEST(ResponseContact, AccumulatingEventsEndAsZeno) {
-    const Scene s = impactScene(1e-12);
+    const Scene s = responsetest::impactScene(1e-12);
     ResponseSpec sp;
     sp.fm = 1e-3;
     sp.periods = 1.0;
@@ -359,34 +326,18 @@ TEST(ResponseContact, NoSeparationEqualsLoadedLinear) {
 // event count and times, chatter and Zeno statuses, same bounds.
 TEST(ResponseContact, ReferencePathKeepsItsGuarantees) {
     {
-        const double B = 1e-3, V = 0.01;
-        const Scene s = impactScene(B);
-        const GearPairModel model(s);
-        const double omega = std::sqrt(s.mesh.kMean / model.geometry().Je);
-        ResponseSpec sp;
-        sp.fm = 1.0;
-        sp.periods = 5.0;
-        sp.model = ResponseModel::Nonlinear;
-        sp.initial = InitialKind::Given;
-        sp.initialDisplacement[0] = -B / 2;
-        sp.initialVelocity[0] = -V;
+        auto [s, sp, expected] = responsetest::analyticImpact(1e-3, 0.01);
         sp.method = ResponseMethod::Reference;
         const ResponseResult r = simulateResponse(s, sp);
         ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
         EXPECT_EQ(r.method, ResponseMethod::Reference);
-        std::vector<double> expected;
-        double t = B / (2 * V);
-        for (int k = 0; t < sp.periods; ++k) {
-            expected.push_back(t);
-            t += (k % 2 == 0) ? std::numbers::pi / omega : B / V;
-        }
         ASSERT_EQ(r.eventCount, static_cast<long long>(expected.size()));
         double worst = 0;
         for (std::size_t i = 0; i < expected.size(); ++i) worst = std::max(worst, std::abs(r.events[i].t - expected[i]));
         EXPECT_LT(worst, 1e-9);
     }
     {
-        const Scene s = impactScene(1e-12);
+        const Scene s = responsetest::impactScene(1e-12);
         ResponseSpec sp;
         sp.fm = 1e-6;
         sp.periods = 1.0;
