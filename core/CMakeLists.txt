@@ -29,6 +29,7 @@ add_library(strutt_core
   src/floquet.cpp
   src/floquet_methods.cpp
   src/floquet_reference.cpp
+  src/linear_periodic.cpp
   src/perturbation.cpp
   src/scene_paths.cpp
   src/executor.cpp

@@ -12,6 +12,11 @@ add_executable(strutt_core_tests
   core/test_floquet_gear.cpp
   core/test_invariants.cpp
   core/test_robustness.cpp
+  core/test_hard_cases_linear.cpp
+  core/test_hard_cases_expm.cpp
+  core/test_hard_cases_marginal.cpp
+  core/test_hard_cases_degenerate.cpp
+  core/test_hard_cases_transient.cpp
   core/test_perturbation.cpp
   core/test_chart.cpp
   core/test_work_precision.cpp

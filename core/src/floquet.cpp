@@ -363,12 +363,11 @@ std::vector<Multiplier> cyclicMultipliers(const MonodromyFactors& mf) {
     return out;
 }
 
-FloquetResult computeFloquet(const PeriodicSystem& system, const FloquetSettings& settings) {
-    FloquetResult r = analyzeMonodromy(computeMonodromy(system, settings), system.period);
+FloquetResult detail::withSplitMultipliers(FloquetResult r, const std::function<MonodromyFactors()>& factorsOf) {
     if (r.status == Status::Failed || r.multipliers.size() < 2) return r;
     const double range = r.multipliers.front().logModulus - r.multipliers.back().logModulus;
     if (!(range > kSplitLogRange)) return r;
-    const MonodromyFactors factors = computeMonodromyFactors(system, settings);
+    const MonodromyFactors factors = factorsOf();
     std::vector<Multiplier> split = cyclicMultipliers(factors);
     if (split.size() != r.multipliers.size()) return r;
     // The dominant multiplier of the formed product is accurate; the rest come from the lift.
@@ -379,6 +378,11 @@ FloquetResult computeFloquet(const PeriodicSystem& system, const FloquetSettings
     r.cost.steps += factors.cost.steps;
     r.cost.seconds += factors.cost.seconds;
     return r;
+}
+
+FloquetResult computeFloquet(const PeriodicSystem& system, const FloquetSettings& settings) {
+    return detail::withSplitMultipliers(analyzeMonodromy(computeMonodromy(system, settings), system.period),
+                                        [&] { return computeMonodromyFactors(system, settings); });
 }
 
 FloquetResult computeFloquet(const Scene& scene, double fm, const FloquetSettings& settings) {

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unsupported/Eigen/MatrixFunctions>
-
+#include "floquet_expm.h"
 #include "floquet_internal.h"
 
 namespace strutt::detail {
@@ -147,17 +146,14 @@ struct BlockTaylor {
     }
 };
 
-/// exp(G' h) for a constant segment: Pade approximant with scaling and squaring (Eigen),
-/// fixed-size for the common state sizes.
+/// exp(G h) split into `pieces` equal steps (each an Al-Mohy-Higham exponential, see
+/// floquet_expm.h), the running product kept as (matrix, log scale).
 template <int N>
-SegmentTransition constantExponential(const PolySegment& seg, const Eigen::MatrixXd& B, double s) {
+SegmentTransition piecewiseExponential(const Eigen::Matrix<double, N, N>& G, double h, int pieces) {
     using MatN = Eigen::Matrix<double, N, N>;
-    const MatN G = balancedFirstOrder(seg.A, B, s)[0];
-    const double rho = G.cwiseAbs().maxCoeff() * static_cast<double>(G.rows());
-    const int pieces = subSteps(rho, seg.h, kExpmStepNorm);
     SegmentTransition out;
-    const MatN step = (G * (seg.h / pieces)).exp();
-    out.cost.matrixProducts = 10;  // degree-13 Pade: ~6 products + a solve, plus squarings
+    const MatN step = expmAlMohyHigham<MatN>(G * (h / pieces));
+    out.cost.matrixProducts = 10;  // ~6-9 products + a solve, plus squarings
     out.cost.steps = pieces;
     MatN phi = step;
     for (int p = 1; p < pieces; ++p) {
@@ -172,6 +168,16 @@ SegmentTransition constantExponential(const PolySegment& seg, const Eigen::Matri
     out.phi = phi;
     out.relError = 4.0 * std::sqrt(static_cast<double>(G.rows())) * kEps * pieces;
     return out;
+}
+
+/// exp(G' h) for a constant segment: Pade approximant with scaling and squaring (Eigen),
+/// fixed-size for the common state sizes.
+template <int N>
+SegmentTransition constantExponential(const PolySegment& seg, const Eigen::MatrixXd& B, double s) {
+    using MatN = Eigen::Matrix<double, N, N>;
+    const MatN G = balancedFirstOrder(seg.A, B, s)[0];
+    const double rho = G.cwiseAbs().maxCoeff() * static_cast<double>(G.rows());
+    return piecewiseExponential<N>(G, seg.h, subSteps(rho, seg.h, kExpmStepNorm));
 }
 
 }  // namespace
@@ -253,19 +259,18 @@ SegmentTransition expmSegment(const PolySegment& seg, const Eigen::MatrixXd& B, 
     }
 }
 
-SegmentTransition peanoBakerSegment(const PolySegment& seg, const Eigen::MatrixXd& B, double s,
-                                    const FloquetSettings& settings) {
-    const int n = 2 * static_cast<int>(B.rows());
-    const int deg = seg.degree();
-    const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : kPeanoBakerStepNorm;
-    const int nsub = settings.subdivide ? subSteps(balancedNormBound(seg, B, s, seg.h), seg.h, theta) : 1;
-    const double hs = seg.h / nsub;
+namespace {
+
+/// Eq. (24) on nsub sub-steps of length hs; coeffsAt(tau0) gives the coefficients G_j of
+/// G(tau0 + sigma) in powers of sigma.
+template <typename Coeffs>
+SegmentTransition peanoBakerCore(int n, int deg, int nsub, double hs, const Coeffs& coeffsAt,
+                                 const FloquetSettings& settings) {
     SegmentTransition out;
     out.cost.steps = nsub;
     ScaledProduct product(n);
     for (int sub = 0; sub < nsub; ++sub) {
-        const auto shifted = sub == 0 ? seg.A : shiftedCoefficients(seg.A, sub * hs);
-        auto G = balancedFirstOrder(shifted, B, s);
+        std::vector<Eigen::MatrixXd> G = coeffsAt(sub * hs);
         double hp = hs;
         for (auto& g : G) {  // Ghat_j = h^{j+1} G_j
             g *= hp;
@@ -315,14 +320,134 @@ SegmentTransition peanoBakerSegment(const PolySegment& seg, const Eigen::MatrixX
     return out;
 }
 
+}  // namespace
+
+SegmentTransition peanoBakerSegment(const PolySegment& seg, const Eigen::MatrixXd& B, double s,
+                                    const FloquetSettings& settings) {
+    const int n = 2 * static_cast<int>(B.rows());
+    const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : kPeanoBakerStepNorm;
+    const int nsub = settings.subdivide ? subSteps(balancedNormBound(seg, B, s, seg.h), seg.h, theta) : 1;
+    const double hs = seg.h / nsub;
+    return peanoBakerCore(n, seg.degree(), nsub, hs, [&](double tau0) {
+        return balancedFirstOrder(tau0 == 0.0 ? seg.A : shiftedCoefficients(seg.A, tau0), B, s);
+    }, settings);
+}
+
+SegmentTransition generalPeanoBakerSegment(const std::vector<Eigen::MatrixXd>& G, double h,
+                                           const FloquetSettings& settings) {
+    const int n = static_cast<int>(G[0].rows());
+    const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : kPeanoBakerStepNorm;
+    const int nsub = settings.subdivide ? subSteps(polynomialNormBound(G, h), h, theta) : 1;
+    const double hs = h / nsub;
+    return peanoBakerCore(n, static_cast<int>(G.size()) - 1, nsub, hs, [&](double tau0) {
+        return tau0 == 0.0 ? G : shiftedCoefficients(G, tau0);
+    }, settings);
+}
+
+SegmentTransition generalTaylorSegment(const std::vector<Eigen::MatrixXd>& Gc, double h,
+                                       const FloquetSettings& settings) {
+    const int n = static_cast<int>(Gc[0].rows());
+    const int deg = static_cast<int>(Gc.size()) - 1;
+    const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : kTaylorStepNorm;
+    const int nsub = subSteps(polynomialNormBound(Gc, h), h, theta);
+    const double hs = h / nsub;
+    SegmentTransition out;
+    out.cost.steps = nsub;
+    ScaledProduct product(n);
+    std::vector<Eigen::MatrixXd> Psi(static_cast<std::size_t>(deg + 1), Eigen::MatrixXd::Zero(n, n));
+    for (int sub = 0; sub < nsub; ++sub) {
+        // Psi_k = Phi_k hs^k: Psi_{k+1} = sum_j Ghat_j Psi_{k-j} / (k+1), Ghat_j = G_j hs^{j+1}.
+        std::vector<Eigen::MatrixXd> Ghat = sub == 0 ? Gc : shiftedCoefficients(Gc, sub * hs);
+        double hp = hs;
+        for (auto& g : Ghat) {
+            g *= hp;
+            hp *= hs;
+        }
+        Psi[0].setIdentity();
+        Eigen::MatrixXd sum = Psi[0], next(n, n);
+        double last = 1.0, previous = 0.0, sumAbs = 1.0;
+        bool converged = false;
+        int k = 0;
+        for (; k < kMaxSeriesTerms; ++k) {
+            next.noalias() = Ghat[0] * Psi[static_cast<std::size_t>(k % (deg + 1))];
+            for (int j = 1; j <= deg && j <= k; ++j)
+                next.noalias() += Ghat[static_cast<std::size_t>(j)] * Psi[static_cast<std::size_t>((k - j) % (deg + 1))];
+            next /= (k + 1);
+            Psi[static_cast<std::size_t>((k + 1) % (deg + 1))] = next;
+            sum += next;
+            previous = last;
+            last = maxAbs(next);
+            sumAbs += last;
+            if (k >= deg && last + previous <= settings.tol * maxAbs(sum)) {
+                converged = true;
+                ++k;
+                break;
+            }
+        }
+        out.cost.matrixProducts += static_cast<long long>(k) * (deg + 1);
+        SegmentTransition st;
+        st.phi = sum;
+        st.relError = seriesError(last, previous, sumAbs, maxAbs(sum), n);
+        if (!converged) out.status = Status::NotConverged;
+        product.leftMultiply(st);
+        ++out.cost.matrixProducts;
+    }
+    out.phi = product.matrix();
+    out.logScale = product.logScale();
+    out.relError = product.relError();
+    return out;
+}
+
+SegmentTransition generalConstantExponential(const Eigen::MatrixXd& G, double h) {
+    const int n = static_cast<int>(G.rows());
+    // Halve the step until one step cannot overflow, then square back with log scaling.
+    int halvings = 0;
+    Eigen::MatrixXd E = expmAlMohyHigham<Eigen::MatrixXd>(G * h);
+    while (halvings < 60 && !(E.allFinite() && maxAbs(E) < 1e200)) {
+        ++halvings;
+        E = expmAlMohyHigham<Eigen::MatrixXd>(G * std::ldexp(h, -halvings));
+    }
+    SegmentTransition out;
+    out.cost.matrixProducts = 10 * (halvings + 1) + halvings;
+    out.cost.steps = 1;
+    double logScale = 0.0;
+    for (int i = 0; i < halvings; ++i) {
+        E = E * E;
+        logScale *= 2.0;
+        const double en = maxAbs(E);
+        if (en > 1e100 || en < 1e-100) {
+            E /= en;
+            logScale += std::log(en);
+        }
+    }
+    if (!E.allFinite()) out.status = Status::Failed;
+    out.phi = std::move(E);
+    out.logScale = logScale;
+    // Each squaring at most doubles the relative error of the step.
+    out.relError = 4.0 * std::sqrt(static_cast<double>(n)) * kEps * std::ldexp(1.0, halvings);
+    return out;
+}
+
+double polynomialNormBound(const std::vector<Eigen::MatrixXd>& G, double h) {
+    double a = 0.0, hp = 1.0;
+    for (const auto& Gj : G) {
+        a += Gj.cwiseAbs().rowwise().sum().maxCoeff() * hp;
+        hp *= h;
+    }
+    return a;
+}
+
 namespace {
 
 /// Eq. (25) with m equal divisions and a k-term (or converged) exponential series.
-SegmentTransition hsuFixed(const PolySegment& seg, const Eigen::MatrixXd& B, double s, int m,
-                           int k, Cost& cost) {
-    const auto G = balancedFirstOrder(seg.A, B, s);
+SegmentTransition hsuFixed(const std::vector<Eigen::MatrixXd>& G, double h, int m, int k, Cost& cost) {
     const int n = static_cast<int>(G[0].rows());
-    const double delta = seg.h / m;
+    if (!(h > 0.0)) {  // zero-length segment: identity (the division mean below would be 0 / 0)
+        SegmentTransition id;
+        id.phi = Eigen::MatrixXd::Identity(n, n);
+        return id;
+    }
+    const double delta = h / m;
     ScaledProduct product(n);
     for (int i = 0; i < m; ++i) {
         const double a = i * delta, b = (i + 1) * delta;
@@ -369,14 +494,19 @@ double relativeDifference(const SegmentTransition& a, const SegmentTransition& b
 
 SegmentTransition hsuSegment(const PolySegment& seg, const Eigen::MatrixXd& B, double s,
                              const FloquetSettings& settings) {
+    return generalHsuSegment(balancedFirstOrder(seg.A, B, s), seg.h, settings);
+}
+
+SegmentTransition generalHsuSegment(const std::vector<Eigen::MatrixXd>& G, double h,
+                                    const FloquetSettings& settings) {
     Cost cost;
     const int k = settings.terms;
     if (settings.divisions > 0) {
         const int m = settings.divisions;
-        SegmentTransition fine = hsuFixed(seg, B, s, m, k, cost);
+        SegmentTransition fine = hsuFixed(G, h, m, k, cost);
         if (m >= 2) {
             // Richardson: the method is second order in the division size.
-            const SegmentTransition coarse = hsuFixed(seg, B, s, m / 2, k, cost);
+            const SegmentTransition coarse = hsuFixed(G, h, m / 2, k, cost);
             const double mf = m, mc = m / 2;  // error ~ m^-2: e_fine = diff mc^2 / (m^2 - mc^2)
             fine.relError = relativeDifference(fine, coarse) * mc * mc / (mf * mf - mc * mc);
         } else {
@@ -386,9 +516,9 @@ SegmentTransition hsuSegment(const PolySegment& seg, const Eigen::MatrixXd& B, d
         return fine;
     }
     int m = 8;
-    SegmentTransition coarse = hsuFixed(seg, B, s, m / 2, k, cost);
+    SegmentTransition coarse = hsuFixed(G, h, m / 2, k, cost);
     for (;;) {
-        SegmentTransition fine = hsuFixed(seg, B, s, m, k, cost);
+        SegmentTransition fine = hsuFixed(G, h, m, k, cost);
         const double est = relativeDifference(fine, coarse) / 3.0;
         if (est <= settings.tol || m >= kMaxHsuDivisions) {
             fine.relError = est;

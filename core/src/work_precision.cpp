@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace strutt {
 namespace {
@@ -104,6 +105,87 @@ WorkPrecisionResult computeWorkPrecision(const PeriodicSystem& system, const Wor
             result.points.push_back(std::move(p));
         }
     return result;
+}
+
+std::vector<TransientIntegrator> transientIntegrators() {
+    std::vector<double> rtols;
+    for (double t = 1e-3; t >= 0.99e-12; t /= 10) rtols.push_back(t);
+    std::vector<double> taylor;
+    for (double t = 1e-4; t >= 0.99e-14; t /= 10) taylor.push_back(t);
+    return {
+        {"fehlberg78", ResponseMethod::Reference, ResponseTable::Fehlberg78, rtols},
+        {"verner56", ResponseMethod::Reference, ResponseTable::Verner56, rtols},
+        {"dormand-prince45", ResponseMethod::Reference, ResponseTable::DormandPrince45, rtols},
+        {"piecewise", ResponseMethod::Piecewise, ResponseTable::Fehlberg78, taylor},
+    };
+}
+
+namespace {
+
+std::vector<double> endState(const ResponseResult& r) {
+    std::vector<double> s(10, std::numeric_limits<double>::quiet_NaN());
+    if (r.samples.empty()) return s;
+    const ResponseSample& last = r.samples.back();
+    for (int i = 0; i < 5; ++i) {
+        s[static_cast<std::size_t>(i)] = last.x[i];
+        s[static_cast<std::size_t>(5 + i)] = last.v[i];
+    }
+    return s;
+}
+
+double stateDistance(const std::vector<double>& a, const std::vector<double>& ref) {
+    double d = 0.0, n = 0.0;
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+        d = std::max(d, std::abs(a[i] - ref[i]));
+        n = std::max(n, std::abs(ref[i]));
+    }
+    if (!std::isfinite(d)) return std::numeric_limits<double>::infinity();
+    return n > 0 ? d / n : d;
+}
+
+ResponseSpec withIntegrator(ResponseSpec spec, ResponseMethod method, ResponseTable table, double tol) {
+    spec.method = method;
+    spec.table = table;
+    if (method == ResponseMethod::Piecewise)
+        spec.taylorTol = tol;
+    else
+        spec.rtol = tol;
+    return spec;
+}
+
+}  // namespace
+
+TransientWorkPrecisionResult computeTransientWorkPrecision(const Scene& scene, const ResponseSpec& spec,
+                                                           const TransientWorkPrecisionOptions& options) {
+    TransientWorkPrecisionResult out;
+    const ResponseResult tight =
+        simulateResponse(scene, withIntegrator(spec, ResponseMethod::Reference, ResponseTable::Fehlberg78, 1e-13));
+    const std::vector<double> tightState = endState(tight);
+    if (options.exactEndState.size() == 10) {
+        out.referenceEndState = options.exactEndState;
+        out.referenceSpread = stateDistance(tightState, out.referenceEndState);
+    } else {
+        out.referenceEndState = tightState;
+        const ResponseResult check =
+            simulateResponse(scene, withIntegrator(spec, ResponseMethod::Reference, ResponseTable::Fehlberg78, 1e-12));
+        out.referenceSpread = stateDistance(endState(check), tightState);
+    }
+    for (const TransientIntegrator& integrator : options.integrators)
+        for (double tol : integrator.tolerances) {
+            const ResponseResult r = simulateResponse(scene, withIntegrator(spec, integrator.method, integrator.table, tol));
+            TransientWorkPrecisionPoint p;
+            p.integrator = integrator.name;
+            p.tolerance = tol;
+            p.status = r.status;
+            p.steps = r.cost.steps;
+            p.rhsEvaluations = r.cost.rhsEvaluations;
+            p.seconds = r.cost.seconds;
+            p.error = r.status == ResponseStatus::Ok && r.endTime == tight.endTime
+                          ? stateDistance(endState(r), out.referenceEndState)
+                          : std::numeric_limits<double>::infinity();
+            out.points.push_back(std::move(p));
+        }
+    return out;
 }
 
 }  // namespace strutt
