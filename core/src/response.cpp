@@ -16,6 +16,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "floquet_internal.h"
 #include "piecewise_response.h"
 #include "strutt/mesh.h"
 #include "strutt/model.h"
@@ -415,9 +416,11 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     ERKStepSetUserData(sd.mem, &pr);
     std::string arkMessage;
     ERKStepSetErrHandlerFn(sd.mem, errorHandler, &arkMessage);
-    ERKStepSetTableNum(sd.mem, spec.table == ResponseTable::Verner56          ? ARKODE_VERNER_8_5_6
-                               : spec.table == ResponseTable::DormandPrince45 ? ARKODE_DORMAND_PRINCE_7_4_5
-                                                                              : ARKODE_FEHLBERG_13_7_8);
+    // Not ERKStepSetTableNum: SUNDIALS 6.4 reuses the last stage as the next first stage whenever
+    // c_s = 1, which is wrong for Verner 8-5-6 and Fehlberg 13-7-8 (docs/hard-cases.md).
+    detail::setErkTable(sd.mem, spec.table == ResponseTable::Verner56          ? ARKODE_VERNER_8_5_6
+                                : spec.table == ResponseTable::DormandPrince45 ? ARKODE_DORMAND_PRINCE_7_4_5
+                                                                               : ARKODE_FEHLBERG_13_7_8);
     ERKStepSStolerances(sd.mem, spec.rtol, atol);
     ERKStepSetMaxNumSteps(sd.mem, 1000000);
     if (pr.nonlinear) {
