@@ -1,5 +1,8 @@
 #include "strutt/perturbation.h"
 
+#include "strutt/scene_io.h"
+#include "strutt/scene_paths.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -322,6 +325,54 @@ PerturbationResult computePerturbation(const GearPairModel& model,
         }
     }
     return r;
+}
+
+std::vector<TongueEdges> tongueEdgesAlong(const Scene& scene, const std::string& yPath, double yMin,
+                                          double yMax, int count, const PerturbationSettings& settings) {
+    std::vector<TongueEdges> out;
+    // Per label: whether the previous y value continued its pieces.
+    std::vector<bool> open;
+    const auto edgesOf = [&](const std::string& label) -> std::size_t {
+        for (std::size_t k = 0; k < out.size(); ++k)
+            if (out[k].label == label) return k;
+        out.push_back({label, {}, {}, {}, {}});
+        open.push_back(false);
+        return out.size() - 1;
+    };
+    for (int i = 0; i < count; ++i) {
+        const double y = count <= 1 ? yMin : yMin + (yMax - yMin) * i / (count - 1);
+        Scene at = scene;
+        std::vector<bool> seen(out.size(), false);
+        if (setNumericField(at, yPath, y) && validate(at).empty()) {
+            PerturbationResult r;
+            try {
+                r = computePerturbation(GearPairModel(at), settings);
+            } catch (const std::exception&) {
+                continue;  // e.g. no averaged modes at this y: a gap in every curve
+            }
+            for (const Tongue& t : r.tongues) {
+                if (!t.boundary.exists || !std::isfinite(t.fmLow) || !std::isfinite(t.fmHigh)) continue;
+                const std::size_t k = edgesOf(t.label);
+                seen.resize(out.size(), false);
+                seen[k] = true;
+                TongueEdges& e = out[k];
+                if (!open[k]) {
+                    e.lowY.emplace_back();
+                    e.lowFm.emplace_back();
+                    e.highY.emplace_back();
+                    e.highFm.emplace_back();
+                    open[k] = true;
+                }
+                e.lowY.back().push_back(y);
+                e.lowFm.back().push_back(t.fmLow);
+                e.highY.back().push_back(y);
+                e.highFm.back().push_back(t.fmHigh);
+            }
+        }
+        for (std::size_t k = 0; k < out.size(); ++k)
+            if (k >= seen.size() || !seen[k]) open[k] = false;
+    }
+    return out;
 }
 
 }  // namespace strutt

@@ -659,5 +659,36 @@ TEST(PerturbationNumeric, MeanCorrectionMovesPreset2f3TongueOntoTheNumericOne) {
     EXPECT_GT(std::abs(hi - tp.fmHigh), 0.04);
 }
 
+// tongueEdgesAlong: the chart overlay's curves are exactly the per-y perturbation edges.
+TEST(PerturbationEdges, AlongEpsilonEqualTheDirectResultsAndStartWhereTheTonguesOpen) {
+    Scene base = presetScene("liu-parker-sec5");
+    base.friction.mu = 0.0;  // without friction nothing excites the tongues at epsilon = 0
+    base.friction.beta = 0.0;
+    PerturbationSettings settings;
+    settings.orders = 2;
+    settings.variant = PerturbationVariant::MeanCorrected;
+    const auto edges = tongueEdgesAlong(base, "mesh.epsilon", 0.0, 0.3, 7, settings);
+    ASSERT_FALSE(edges.empty());
+    const TongueEdges* primary = nullptr;
+    for (const auto& e : edges)
+        if (e.label == "2f3, s=1") primary = &e;
+    ASSERT_NE(primary, nullptr);
+    ASSERT_EQ(primary->lowY.size(), 1u);  // one piece: the tongue exists from its opening on
+    for (std::size_t j = 0; j < primary->lowY[0].size(); ++j) {
+        Scene at = base;
+        at.mesh.epsilon = primary->lowY[0][j];
+        const PerturbationResult r = computePerturbation(GearPairModel(at), settings);
+        const Tongue* t = r.find("2f3, s=1");
+        ASSERT_NE(t, nullptr);
+        EXPECT_EQ(primary->lowFm[0][j], t->fmLow);
+        EXPECT_EQ(primary->highFm[0][j], t->fmHigh);
+        EXPECT_LT(primary->lowFm[0][j], primary->highFm[0][j]);
+    }
+    // Without friction and with damping (zeta = 0.001) the tongue is closed at epsilon = 0 and
+    // opens at epsilon ~ 2 zeta w / |E33 Theta_1|: the piece starts above 0.
+    EXPECT_GT(primary->lowY[0].front(), 0.0);
+    EXPECT_EQ(primary->lowY[0].back(), 0.3);
+}
+
 }  // namespace
 }  // namespace strutt

@@ -172,4 +172,17 @@ struct PerturbationResult {
 [[nodiscard]] PerturbationResult computePerturbation(const GearPairModel& model,
                                                      const PerturbationSettings& settings);
 
+/// The edges of every existing tongue along a parameter, for drawing over a chart with fm on x:
+/// per label two polylines (fm_low(y), fm_high(y)), broken where the tongue does not exist or
+/// an edge is unbounded. y runs over `count` values of [yMin, yMax] of the numeric scene path
+/// yPath (scene_paths.h); invalid scenes along the way are skipped.
+struct TongueEdges {
+    std::string label;
+    std::vector<std::vector<double>> lowY, lowFm;    ///< pieces of the low edge: y and fm
+    std::vector<std::vector<double>> highY, highFm;  ///< pieces of the high edge
+};
+[[nodiscard]] std::vector<TongueEdges> tongueEdgesAlong(const Scene& scene, const std::string& yPath,
+                                                        double yMin, double yMax, int count,
+                                                        const PerturbationSettings& settings);
+
 }  // namespace strutt
