@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
     workPrecision->add_option("--fm", wpOpts.fm, "mesh frequency (gear pairs)");
     workPrecision->add_option("--csv", wpOpts.csv, "CSV: method,setting,error,seconds,...");
     workPrecision->add_option("--png", wpOpts.png, "diagram image (PNG)");
+    workPrecision->add_option("--transient", wpOpts.transientCsv,
+                              "CSV: integrator,tolerance,error,seconds,steps,rhs_evaluations,status for the transient integrators");
+    workPrecision->add_option("--transient-png", wpOpts.transientPng, "transient work-precision diagram (PNG)");
+    workPrecision->add_option("--periods", wpOpts.periods, "transient length in mesh periods (default 20)");
 
     HarmonicsCliOptions harmonicsOpts;
     auto* harmonics = app.add_subcommand("harmonics", "Fourier amplitudes Theta_s, A_s, chi_s of Eq. (30)");

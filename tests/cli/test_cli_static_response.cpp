@@ -245,6 +245,33 @@ TEST(CliResponse, PiecewiseAndReferenceMethodsAgreeWithContactLoss) {
     }
 }
 
+// work-precision --transient: every response integrator over its tolerance range, error of the
+// end state against the tight reference; each reaches 1e-9 at its tightest setting.
+TEST(CliWorkPrecision, TransientIntegratorsReachTheirAccuracy) {
+    TempDir dir;
+    const auto floquet = dir.path() / "wp.csv", transient = dir.path() / "twp.csv";
+    runOk({"work-precision", "--preset", "liu-parker-table1", "--fm", "2000", "--periods", "10", "--csv",
+           floquet.string(), "--transient", transient.string()});
+    std::ifstream in(transient);
+    std::string line;
+    std::getline(in, line);
+    ASSERT_EQ(line, "integrator,tolerance,error,seconds,steps,rhs_evaluations,status");
+    std::map<std::string, std::vector<double>> errors;
+    while (std::getline(in, line)) {
+        const auto f = splitComma(line);
+        ASSERT_EQ(f.size(), 7u) << line;
+        EXPECT_EQ(f[6], "ok") << line;
+        EXPECT_GT(std::stod(f[3]), 0.0) << line;  // seconds
+        errors[f[0]].push_back(std::stod(f[2]));
+    }
+    for (const std::string name : {"fehlberg78", "verner56", "dormand-prince45", "piecewise"}) {
+        ASSERT_TRUE(errors.count(name)) << name;
+        const auto& e = errors[name];
+        EXPECT_LT(e.back(), 1e-9) << name;
+        EXPECT_LT(e.back(), 1e-3 * e.front()) << name;
+    }
+}
+
 struct BadResponse {
     std::vector<std::string> args;
     std::string flag;
