@@ -268,6 +268,76 @@ TEST(ChartRender, SvgIsValidXmlWithOneShapePerCell) {
     EXPECT_LT(mismatches, 25);
 }
 
+QImage paintWith(const StabilityChartRenderer& renderer, const StabilityChart& chart,
+                 const ChartRenderOptions& o) {
+    QImage image(o.size, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter p(&image);
+    renderer.paint(p, QRectF(QPointF(0, 0), QSizeF(o.size)), chart, o);
+    return image;
+}
+
+// The heat map is an image of one pixel per cell, built once and re-blitted: repeated paints of
+// the same chart (also zoomed) reuse it, a different chart or colouring rebuilds it.
+TEST(ChartRender, CellImageIsCachedUntilTheChartChanges) {
+    const StabilityChart chart = syntheticChart();
+    ChartRenderOptions o = syntheticOptions();
+    const StabilityChartRenderer renderer;
+    EXPECT_EQ(renderer.cellImageBuilds(), 0);
+    const QImage first = paintWith(renderer, chart, o);
+    EXPECT_EQ(renderer.cellImageBuilds(), 1);
+    const QImage second = paintWith(renderer, chart, o);
+    EXPECT_EQ(renderer.cellImageBuilds(), 1);  // nothing changed: no re-render
+    EXPECT_TRUE(first == second);
+    EXPECT_TRUE(first == renderChartImage(chart, o).convertToFormat(QImage::Format_RGB32));
+
+    ChartRenderOptions zoomed = o;  // a zoom or a different size only re-blits
+    zoomed.viewRange = {2.0, 4.0, 0.05, 0.2};
+    zoomed.size = QSize(700, 500);
+    EXPECT_TRUE(paintWith(renderer, chart, zoomed) == renderChartImage(chart, zoomed).convertToFormat(QImage::Format_RGB32));
+    EXPECT_EQ(renderer.cellImageBuilds(), 1);
+
+    StabilityChart changed = chart;  // other cell storage: rebuilt
+    for (ChartCell& c : changed.cells) c.floquetExponent = -std::abs(c.floquetExponent) - 0.01;
+    const QImage third = paintWith(renderer, changed, o);
+    EXPECT_EQ(renderer.cellImageBuilds(), 2);
+    EXPECT_FALSE(third == first);
+    EXPECT_TRUE(third == renderChartImage(changed, o).convertToFormat(QImage::Format_RGB32));
+
+    o.quantity = ChartRenderOptions::Quantity::SpectralRadius;  // other colouring: rebuilt
+    paintWith(renderer, changed, o);
+    EXPECT_EQ(renderer.cellImageBuilds(), 3);
+    paintWith(renderer, changed, o);
+    EXPECT_EQ(renderer.cellImageBuilds(), 3);
+    renderer.invalidateCache();  // cells changed in place
+    paintWith(renderer, changed, o);
+    EXPECT_EQ(renderer.cellImageBuilds(), 4);
+}
+
+// Every cell is one crisp block: at a deep zoom each visible cell is a single colour up to its
+// edges (nearest-neighbour scaling, no smoothing between cells).
+TEST(ChartRender, ZoomedCellsStayCrisp) {
+    const StabilityChart chart = syntheticChart();
+    ChartRenderOptions o = syntheticOptions();
+    o.overlays.clear();
+    o.drawBoundaries = false;
+    o.viewRange = {chart.x.value(9), chart.x.value(13), chart.y.value(4), chart.y.value(8)};
+    const QImage image = renderChartImage(chart, o);
+    const ChartLayout layout = layoutFor(chart, o, image);
+    const double halfW = 0.5 * std::abs(layout.toPixelX(chart.x.value(1)) - layout.toPixelX(chart.x.value(0)));
+    const double halfH = 0.5 * std::abs(layout.toPixelY(chart.y.value(1)) - layout.toPixelY(chart.y.value(0)));
+    ASSERT_GT(halfW, 20);
+    ASSERT_GT(halfH, 20);
+    const QPointF c = cellCentre(layout, chart, 11, 6);
+    const QRgb centre = pixelAt(image, c);
+    for (const QPointF d : {QPointF(halfW - 1.5, 0), QPointF(-halfW + 1.5, 0), QPointF(0, halfH - 1.5),
+                            QPointF(0, -halfH + 1.5), QPointF(halfW - 1.5, halfH - 1.5)})
+        EXPECT_EQ(pixelAt(image, c + d), centre) << d.x() << "," << d.y();
+    // Just across the edge: the neighbour's own colour, not a blend.
+    EXPECT_EQ(pixelAt(image, c + QPointF(halfW + 1.5, 0)), pixelAt(image, cellCentre(layout, chart, 12, 6)));
+    EXPECT_EQ(pixelAt(image, c - QPointF(0, halfH + 1.5)), pixelAt(image, cellCentre(layout, chart, 11, 7)));
+}
+
 // Control image. The comparison covers the heat map (with its frame) and the colour bar only:
 // every text box (title, axis labels, tick labels, colour-bar labels) lies outside those and the
 // overlay labels inside the plot are masked out, because glyph rasterisation differs between

@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <memory>
 #include <vector>
 
 #include "strutt/ui/chart_export.h"
@@ -139,6 +140,30 @@ TEST_F(ViewFixture, PaintsTheSamePictureAsTheExport) {
         for (int x = 0; x < shown.width(); ++x)
             same += maxChannelDifference(shown.pixel(x, y), exported.pixel(x, y)) <= 16 ? 1 : 0;
     EXPECT_GE(static_cast<double>(same) / (shown.width() * shown.height()), 0.999);
+}
+
+// The view paints its heat map from the renderer's cached cell image: repaints, zooms and hovers
+// reuse it; a new chart rebuilds it once.
+TEST_F(ViewFixture, RepaintsReuseTheCellImageUntilTheChartChanges) {
+    (void)view.grab();
+    const int builds = view.renderer().cellImageBuilds();
+    EXPECT_GE(builds, 1);
+    (void)view.grab();
+    wheel(view, view.chartLayout().plot.center(), 120);
+    (void)view.grab();
+    EXPECT_EQ(view.renderer().cellImageBuilds(), builds);
+
+    auto shared = std::make_shared<const StabilityChart>(chart);
+    view.setChart(shared);
+    EXPECT_EQ(view.sharedChart(), shared);  // shared, not copied
+    EXPECT_EQ(&view.chart(), shared.get());
+    (void)view.grab();
+    EXPECT_EQ(view.renderer().cellImageBuilds(), builds + 1);
+    (void)view.grab();
+    EXPECT_EQ(view.renderer().cellImageBuilds(), builds + 1);
+    view.setChart(nullptr);  // an empty chart, not a crash
+    (void)view.grab();
+    EXPECT_TRUE(view.chart().cells.empty());
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <QTest>
 #include <QThreadPool>
 #include <memory>
+#include <vector>
 
 #include "strutt/scene_io.h"
 #include "strutt/ui/chart_job_runner.h"
@@ -61,6 +62,30 @@ TEST(ChartJobRunner, ResultEqualsDirectComputation) {
     const StabilityChart preview = chartArgument(partial, 0);
     EXPECT_LT(preview.computedCells, chart.computedCells);
     EXPECT_GE(progress.count(), 1);
+}
+
+// The shared signals carry the same chart as the reference ones, without a copy per receiver.
+TEST(ChartJobRunner, SharedSignalsCarryTheSameChart) {
+    ChartJobRunner runner;
+    std::vector<const StabilityChart*> byReference;
+    std::vector<std::shared_ptr<const StabilityChart>> shared;
+    std::vector<std::shared_ptr<const StabilityChart>> previews;
+    QObject::connect(&runner, &ChartJobRunner::finished, [&](const StabilityChart& c) { byReference.push_back(&c); });
+    QObject::connect(&runner, &ChartJobRunner::finishedShared,
+                     [&](std::shared_ptr<const StabilityChart> c) { shared.push_back(std::move(c)); });
+    QObject::connect(&runner, &ChartJobRunner::partialReadyShared,
+                     [&](std::shared_ptr<const StabilityChart> c) { previews.push_back(std::move(c)); });
+    QSignalSpy finished(&runner, &ChartJobRunner::finishedShared);
+    runner.start(sec5(), smallSpec());
+    ASSERT_TRUE(finished.wait(kTimeoutMs));
+    ASSERT_EQ(byReference.size(), 1u);
+    ASSERT_EQ(shared.size(), 1u);
+    ASSERT_TRUE(shared[0]);
+    EXPECT_EQ(byReference[0], shared[0].get());  // one chart object for both signals
+    expectSameCells(*shared[0], computeStabilityChart(sec5(), smallSpec()));
+    ASSERT_GE(previews.size(), 1u);
+    ASSERT_TRUE(previews[0]);
+    EXPECT_LT(previews[0]->computedCells, shared[0]->computedCells);
 }
 
 TEST(ChartJobRunner, OnlyTheNewestRunIsDelivered) {

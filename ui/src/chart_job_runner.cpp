@@ -5,6 +5,8 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <atomic>
 #include <exception>
+#include <memory>
+#include <utility>
 
 #include "strutt/ui/qt_concurrent_executor.h"
 
@@ -43,10 +45,14 @@ void ChartJobRunner::start(strutt::Scene scene, strutt::ChartSpec spec) {
             Qt::QueuedConnection);
     };
     control.partial = [this, generation](const StabilityChart& chart) {
+        // The copy is made here, on the worker; the GUI thread only passes the pointer on.
+        auto shared = std::make_shared<const StabilityChart>(chart);
         QMetaObject::invokeMethod(
             this,
-            [this, generation, chart] {
-                if (generation == m_generation && m_running) emit partialReady(chart);
+            [this, generation, shared = std::move(shared)] {
+                if (generation != m_generation || !m_running) return;
+                emit partialReady(*shared);
+                if (generation == m_generation && m_running) emit partialReadyShared(shared);
             },
             Qt::QueuedConnection);
     };
@@ -56,7 +62,7 @@ void ChartJobRunner::start(strutt::Scene scene, strutt::ChartSpec spec) {
         [scene = std::move(scene), spec = std::move(spec), control = std::move(control)] {
             Outcome outcome;
             try {
-                outcome.chart = computeStabilityChart(scene, spec, control);
+                outcome.chart = std::make_shared<const StabilityChart>(computeStabilityChart(scene, spec, control));
             } catch (const std::exception& e) {
                 outcome.error = QString::fromStdString(e.what());
                 if (outcome.error.isEmpty()) outcome.error = QStringLiteral("chart failed");
@@ -84,9 +90,13 @@ void ChartJobRunner::cancel() {
 void ChartJobRunner::deliver(quint64 generation, const Outcome& outcome) {
     if (generation != m_generation || !m_running) return;
     m_running = false;
-    if (outcome.error.isEmpty())
-        emit finished(outcome.chart);
-    else
+    if (outcome.error.isEmpty() && outcome.chart) {
+        const std::shared_ptr<const StabilityChart> chart = outcome.chart;  // outlives the slots
+        emit finished(*chart);
+        if (generation == m_generation) emit finishedShared(chart);  // unless a slot restarted
+    } else if (outcome.error.isEmpty()) {
+        emit failed(QStringLiteral("chart failed"));
+    } else
         emit failed(outcome.error);
 }
 

@@ -83,8 +83,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(axisPanel(), &ChartAxisPanel::specChanged, this, &MainWindow::scheduleChart);
     connect(m_rerunTimer, &QTimer::timeout, this, &MainWindow::runChart);
     connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
-    connect(m_runner, &ChartJobRunner::partialReady, this, &MainWindow::onPartial);
-    connect(m_runner, &ChartJobRunner::finished, this, &MainWindow::onFinished);
+    // The shared-pointer signals: the GUI thread never deep-copies a chart (docs/PERFORMANCE.md).
+    connect(m_runner, &ChartJobRunner::partialReadyShared, this, &MainWindow::onPartial);
+    connect(m_runner, &ChartJobRunner::finishedShared, this, &MainWindow::onFinished);
     connect(m_runner, &ChartJobRunner::failed, this, &MainWindow::onFailed);
     connect(m_runner, &ChartJobRunner::progress, this, &MainWindow::onProgress);
     connect(m_stability, &StabilityTab::cellHovered, this, &MainWindow::onCellHovered);
@@ -143,7 +144,8 @@ void MainWindow::setScene(const strutt::Scene& scene) {
     m_undoStack->clear();
     m_recovered = false;
     axisPanel()->resetForScene(scene);
-    m_editor->setScene(scene);  // emits sceneChanged: schedules the chart
+    m_editor->setScene(scene);  // emits sceneChanged
+    scheduleChart();            // a new scene always reruns (a reload of the same one too)
     m_undoStack->setClean();
     m_autosaveDirty = false;
     updateAutosave();
@@ -531,16 +533,17 @@ void MainWindow::runChart() {
     m_runner->start(m_chartScene, m_chartSpec);
 }
 
-void MainWindow::onPartial(const strutt::StabilityChart& chart) {
+void MainWindow::onPartial(std::shared_ptr<const strutt::StabilityChart> chart) {
     m_shownScene = m_chartScene;
     m_shownSpec = m_chartSpec;
-    m_stability->showChart(chart, m_chartScene, true);
+    m_stability->showChart(std::move(chart), m_chartScene, true);
 }
 
-void MainWindow::onFinished(const strutt::StabilityChart& chart) {
+void MainWindow::onFinished(std::shared_ptr<const strutt::StabilityChart> shared) {
+    const strutt::StabilityChart& chart = *shared;
     m_shownScene = m_chartScene;
     m_shownSpec = m_chartSpec;
-    m_stability->showChart(chart, m_chartScene, false);
+    m_stability->showChart(shared, m_chartScene, false);
     setRunning(false);
     m_progressBar->setValue(kProgressSteps);
     m_chartCurrent = chart.status != Status::Cancelled;

@@ -72,8 +72,9 @@ const ChartCell* nearestComputed(const StabilityChart& chart, int ix, int iy) {
     return best;
 }
 
-void paintCells(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
-                const ChartRenderOptions& o) {
+/// One rectangle per cell: the path for vector targets (SVG, PDF, QPicture, printers).
+void paintCellsVector(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
+                      const ChartRenderOptions& o) {
     p.save();
     p.setClipRect(layout.plot);  // rasters; every rectangle is also intersected with the plot
     p.setRenderHint(QPainter::Antialiasing, false);
@@ -143,6 +144,32 @@ void paintCells(QPainter& p, const ChartLayout& layout, const StabilityChart& ch
     p.restore();
 }
 
+/// The kind and colour of cell (ix, iy), as paintCellsVector decides them.
+CellKind classify(const StabilityChart& chart, const ChartLayout& layout, const ChartRenderOptions& o,
+                  bool haveCells, int ix, int iy, QColor& c) {
+    if (!haveCells) return CellKind::Uncomputed;
+    const ChartCell& cell = chart.at(ix, iy);
+    if (cell.computed) {
+        c = layout.colorScale.color(ChartColorScale::cellValue(cell, o.quantity));
+        return c.isValid() ? CellKind::Colored : CellKind::Failed;
+    }
+    if (o.previewFill) {
+        if (const ChartCell* source = nearestComputed(chart, ix, iy)) {
+            c = layout.colorScale.color(ChartColorScale::cellValue(*source, o.quantity));
+            if (c.isValid()) return CellKind::Preview;
+        }
+    }
+    return CellKind::Uncomputed;
+}
+
+/// Raster targets draw images; recording and vector engines get rectangles.
+bool rasterTarget(const QPainter& p) {
+    const QPaintEngine* e = p.paintEngine();
+    if (e == nullptr) return false;
+    return e->type() == QPaintEngine::Raster || e->type() == QPaintEngine::OpenGL ||
+           e->type() == QPaintEngine::OpenGL2;
+}
+
 /// Liang-Barsky: clips the segment a-b to r; false when nothing is left.
 bool clipSegment(QPointF& a, QPointF& b, const QRectF& r) {
     double t0 = 0.0, t1 = 1.0;
@@ -165,10 +192,59 @@ bool clipSegment(QPointF& a, QPointF& b, const QRectF& r) {
     return true;
 }
 
-/// The polyline in pixels, clipped to the plot (non-finite points break it).
+/// Douglas-Peucker: drops the points of line that lie within tol of the simplified polyline
+/// (tol in device pixels; the first and last point stay).
+QPolygonF simplified(const QPolygonF& line, double tol) {
+    const auto n = static_cast<std::size_t>(line.size());
+    if (n < 3 || tol <= 0.0) return line;
+    std::vector<bool> keep(n, false);
+    keep.front() = keep.back() = true;
+    std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+    const double tol2 = tol * tol;
+    while (!stack.empty()) {
+        const auto [a, b] = stack.back();
+        stack.pop_back();
+        const QPointF pa = line[static_cast<qsizetype>(a)], d = line[static_cast<qsizetype>(b)] - pa;
+        const double len2 = d.x() * d.x() + d.y() * d.y();
+        double worst = -1.0;
+        std::size_t at = a;
+        for (std::size_t i = a + 1; i < b; ++i) {
+            const QPointF v = line[static_cast<qsizetype>(i)] - pa;
+            double dist2;
+            if (len2 > 0.0) {
+                const double t = std::clamp((v.x() * d.x() + v.y() * d.y()) / len2, 0.0, 1.0);
+                const QPointF e = v - t * d;
+                dist2 = e.x() * e.x() + e.y() * e.y();
+            } else {
+                dist2 = v.x() * v.x() + v.y() * v.y();
+            }
+            if (dist2 > worst) {
+                worst = dist2;
+                at = i;
+            }
+        }
+        if (worst > tol2) {
+            keep[at] = true;
+            stack.emplace_back(a, at);
+            stack.emplace_back(at, b);
+        }
+    }
+    QPolygonF out;
+    for (std::size_t i = 0; i < n; ++i)
+        if (keep[i]) out.append(line[static_cast<qsizetype>(i)]);
+    return out;
+}
+
+/// The polyline in pixels, clipped to the plot (non-finite points break it). tol > 0: each
+/// sub-path simplified to within tol pixels (raster targets: stroking cost falls with the points).
 QPainterPath polylinePath(const ChartLayout& layout, const std::vector<double>& xs,
-                          const std::vector<double>& ys, bool closed) {
+                          const std::vector<double>& ys, bool closed, double tol = 0.0) {
     QPainterPath path;
+    QPolygonF sub;
+    auto flush = [&] {
+        if (sub.size() >= 2) path.addPolygon(simplified(sub, tol));
+        sub.clear();
+    };
     const std::size_t n = std::min(xs.size(), ys.size());
     auto finite = [&](std::size_t i) { return std::isfinite(xs[i]) && std::isfinite(ys[i]); };
     bool drawing = false;  // a sub-path is open and ends at penAt
@@ -185,23 +261,34 @@ QPainterPath polylinePath(const ChartLayout& layout, const std::vector<double>& 
             drawing = false;
             continue;
         }
-        if (!drawing || penAt != a) path.moveTo(a);
-        path.lineTo(b);
+        if (!drawing || penAt != a) {
+            flush();
+            sub.append(a);
+        }
+        sub.append(b);
         penAt = b;
         drawing = true;
     }
+    flush();
     return path;
 }
 
+/// Raster targets simplify the boundaries to within this many device pixels (invisible under
+/// a 1.5 px anti-aliased pen; the 400 x 200 chart's 6 800 boundary points stroke in a fraction
+/// of the time). Vector targets keep every point.
+constexpr double kRasterSimplifyTolerance = 0.2;
+
 void paintCurves(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
-                 const ChartRenderOptions& o) {
+                 const ChartRenderOptions& o, bool raster) {
     p.save();
     p.setClipRect(layout.plot);
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setBrush(Qt::NoBrush);
     if (o.drawBoundaries) {
         p.setPen(QPen(Qt::black, 1.5 * layout.px, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-        for (const Polyline& line : chart.boundaries) p.drawPath(polylinePath(layout, line.x, line.y, line.closed));
+        const double tol = raster ? kRasterSimplifyTolerance : 0.0;  // overlays below too
+        for (const Polyline& line : chart.boundaries)
+            p.drawPath(polylinePath(layout, line.x, line.y, line.closed, tol));
     }
     for (const ChartOverlayCurve& curve : o.overlays) {
         QPen pen(kOverlayColor, 1.3 * layout.px, Qt::SolidLine, Qt::FlatCap, Qt::RoundJoin);
@@ -212,7 +299,7 @@ void paintCurves(QPainter& p, const ChartLayout& layout, const StabilityChart& c
             xs.push_back(q.x());
             ys.push_back(q.y());
         }
-        p.drawPath(polylinePath(layout, xs, ys, false));
+        p.drawPath(polylinePath(layout, xs, ys, false, raster ? kRasterSimplifyTolerance : 0.0));
     }
     p.restore();
 }
@@ -303,6 +390,101 @@ void paintOverlayLabels(QPainter& p, const ChartLayout& layout) {
 
 }  // namespace
 
+void StabilityChartRenderer::invalidateCache() const {
+    m_cacheValid = false;
+    m_cache.image = QImage();
+    m_cache.grey.clear();
+}
+
+const StabilityChartRenderer::CellCache& StabilityChartRenderer::cellCache(
+    const ChartLayout& layout, const StabilityChart& chart, const ChartRenderOptions& o, bool flipX,
+    bool flipY) const {
+    const ChartColorScale& s = layout.colorScale;
+    CellCache& c = m_cache;
+    if (m_cacheValid && c.cells == chart.cells.data() && c.cellCount == chart.cells.size() &&
+        c.nx == chart.x.count && c.ny == chart.y.count && c.flipX == flipX && c.flipY == flipY &&
+        c.quantity == o.quantity && c.previewFill == o.previewFill && c.s0 == s.linearScale() &&
+        c.lowest == s.lowest() && c.highest == s.highest())
+        return c;
+    ++m_builds;
+    c.cells = chart.cells.data();
+    c.cellCount = chart.cells.size();
+    c.nx = chart.x.count;
+    c.ny = chart.y.count;
+    c.flipX = flipX;
+    c.flipY = flipY;
+    c.quantity = o.quantity;
+    c.previewFill = o.previewFill;
+    c.s0 = s.linearScale();
+    c.lowest = s.lowest();
+    c.highest = s.highest();
+    c.grey.clear();
+    const int nx = std::max(chart.x.count, 0), ny = std::max(chart.y.count, 0);
+    c.image = nx > 0 && ny > 0 ? QImage(nx, ny, QImage::Format_RGB32) : QImage();
+    const bool haveCells = chart.cells.size() >= static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    const QRgb uncomputed = kUncomputedFill.rgb(), failed = kFailedFill.rgb();
+    for (int iy = 0; iy < ny && !c.image.isNull(); ++iy) {
+        auto* line = reinterpret_cast<QRgb*>(c.image.scanLine(flipY ? ny - 1 - iy : iy));
+        for (int ix = 0; ix < nx; ++ix) {
+            QColor color;
+            const CellKind kind = classify(chart, layout, o, haveCells, ix, iy, color);
+            line[flipX ? nx - 1 - ix : ix] = kind == CellKind::Colored || kind == CellKind::Preview ? color.rgb()
+                                             : kind == CellKind::Failed                              ? failed
+                                                                                                     : uncomputed;
+            if (kind == CellKind::Colored) continue;
+            if (!c.grey.empty() && c.grey.back().iy == iy && c.grey.back().ix1 == ix &&
+                c.grey.back().kind == static_cast<int>(kind))
+                c.grey.back().ix1 = ix + 1;
+            else
+                c.grey.push_back({iy, ix, ix + 1, static_cast<int>(kind)});
+        }
+    }
+    m_cacheValid = true;
+    return c;
+}
+
+void StabilityChartRenderer::paintCellsImage(QPainter& p, const ChartLayout& layout,
+                                             const StabilityChart& chart,
+                                             const ChartRenderOptions& o) const {
+    const int nx = chart.x.count, ny = chart.y.count;
+    if (nx <= 0 || ny <= 0) return;
+    const std::vector<double> ex = cellEdges(chart.x, &ChartLayout::toPixelX, layout);
+    const std::vector<double> ey = cellEdges(chart.y, &ChartLayout::toPixelY, layout);
+    const auto unx = static_cast<std::size_t>(nx), uny = static_cast<std::size_t>(ny);
+    const CellCache& cache = cellCache(layout, chart, o, ex[unx] < ex[0], ey[uny] < ey[0]);
+    p.save();
+    p.setClipRect(layout.plot);
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.setRenderHint(QPainter::SmoothPixmapTransform, false);  // one crisp block per cell
+    const QRectF full(QPointF(std::min(ex[0], ex[unx]), std::min(ey[0], ey[uny])),
+                      QPointF(std::max(ex[0], ex[unx]), std::max(ey[0], ey[uny])));
+    const QRectF visible = full.intersected(layout.plot);
+    if (!cache.image.isNull() && full.width() > 0 && full.height() > 0 && !visible.isEmpty()) {
+        // Only the visible part of the image: a deep zoom never scales to huge coordinates.
+        const double sx = nx / full.width(), sy = ny / full.height();
+        const QRectF source((visible.left() - full.left()) * sx, (visible.top() - full.top()) * sy,
+                            visible.width() * sx, visible.height() * sy);
+        p.drawImage(visible, cache.image, source);
+    }
+    p.setRenderHint(QPainter::Antialiasing, true);
+    for (const GreyRun& run : cache.grey) {
+        const auto iy = static_cast<std::size_t>(run.iy);
+        const auto ix0 = static_cast<std::size_t>(run.ix0), ix1 = static_cast<std::size_t>(run.ix1);
+        const QRectF r = QRectF(QPointF(ex[ix0], ey[iy]), QPointF(ex[ix1], ey[iy + 1])).normalized().intersected(layout.plot);
+        if (r.isEmpty()) continue;
+        const auto kind = static_cast<CellKind>(run.kind);
+        if (kind == CellKind::Preview) {  // borrowed colour, lightly hatched: not computed yet
+            p.setPen(QPen(kPreviewHatch, layout.px));
+            hatch(p, r, 7 * layout.px, false);
+            continue;
+        }
+        const bool failed = kind == CellKind::Failed;
+        p.setPen(QPen(failed ? kFailedHatch : kUncomputedHatch, layout.px));
+        hatch(p, r, 7 * layout.px, failed);
+    }
+    p.restore();
+}
+
 ChartLayout StabilityChartRenderer::layout(const QRectF& target, const StabilityChart& chart,
                                            const ChartRenderOptions& options,
                                            const QPaintDevice* device) const {
@@ -321,8 +503,12 @@ void StabilityChartRenderer::paint(QPainter& painter, const ChartLayout& chartLa
     painter.save();
     painter.setRenderHint(QPainter::TextAntialiasing, true);
     painter.fillRect(chartLayout.target, Qt::white);
-    paintCells(painter, chartLayout, chart, options);
-    paintCurves(painter, chartLayout, chart, options);
+    const bool raster = rasterTarget(painter);
+    if (raster)
+        paintCellsImage(painter, chartLayout, chart, options);
+    else
+        paintCellsVector(painter, chartLayout, chart, options);
+    paintCurves(painter, chartLayout, chart, options, raster);
     paintAxes(painter, chartLayout);
     paintColorBar(painter, chartLayout);
     paintOverlayLabels(painter, chartLayout);

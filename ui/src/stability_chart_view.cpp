@@ -6,6 +6,7 @@
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace strutt::ui {
 namespace {
@@ -46,7 +47,8 @@ void clampInterval(double& lo, double& hi, double min, double max, double minWid
 
 }  // namespace
 
-StabilityChartView::StabilityChartView(QWidget* parent) : QWidget(parent) {
+StabilityChartView::StabilityChartView(QWidget* parent)
+    : QWidget(parent), m_chart(std::make_shared<const StabilityChart>()) {
     setMouseTracking(true);
     setAttribute(Qt::WA_OpaquePaintEvent);
     setFocusPolicy(Qt::WheelFocus);
@@ -54,8 +56,14 @@ StabilityChartView::StabilityChartView(QWidget* parent) : QWidget(parent) {
 }
 
 void StabilityChartView::setChart(strutt::StabilityChart chart) {
-    const bool keepRange = sameAxes(chart, m_chart);
+    setChart(std::make_shared<const StabilityChart>(std::move(chart)));
+}
+
+void StabilityChartView::setChart(std::shared_ptr<const strutt::StabilityChart> chart) {
+    if (!chart) chart = std::make_shared<const StabilityChart>();
+    const bool keepRange = sameAxes(*chart, *m_chart);
     m_chart = std::move(chart);
+    m_renderer.invalidateCache();  // a new chart may reuse the old one's cell storage
     if (!keepRange) m_options.viewRange = {};
     m_options.viewRange = clamped(m_options.viewRange);
     invalidateLayout();
@@ -71,10 +79,10 @@ void StabilityChartView::setViewRange(const ChartViewRange& range) { applyViewRa
 
 ChartViewRange StabilityChartView::viewRange() const { return clamped(m_options.viewRange); }
 
-void StabilityChartView::resetView() { applyViewRange(chartExtent(m_chart)); }
+void StabilityChartView::resetView() { applyViewRange(chartExtent(*m_chart)); }
 
 const ChartLayout& StabilityChartView::chartLayout() const {
-    if (!m_layout) m_layout = m_renderer.layout(QRectF(rect()), m_chart, m_options, this);
+    if (!m_layout) m_layout = m_renderer.layout(QRectF(rect()), *m_chart, m_options, this);
     return *m_layout;
 }
 
@@ -82,10 +90,10 @@ QSize StabilityChartView::sizeHint() const { return {900, 600}; }
 QSize StabilityChartView::minimumSizeHint() const { return {320, 220}; }
 
 ChartViewRange StabilityChartView::clamped(ChartViewRange range) const {
-    const ChartViewRange full = chartExtent(m_chart);
+    const ChartViewRange full = chartExtent(*m_chart);
     if (!range.isValid()) return full;
-    const double cellW = std::min(std::abs(axisSpacing(m_chart.x)), full.width());
-    const double cellH = std::min(std::abs(axisSpacing(m_chart.y)), full.height());
+    const double cellW = std::min(std::abs(axisSpacing(m_chart->x)), full.width());
+    const double cellH = std::min(std::abs(axisSpacing(m_chart->y)), full.height());
     clampInterval(range.xMin, range.xMax, full.xMin, full.xMax, cellW);
     clampInterval(range.yMin, range.yMax, full.yMin, full.yMax, cellH);
     return range.isValid() ? range : full;
@@ -105,7 +113,7 @@ void StabilityChartView::invalidateLayout() {
 
 void StabilityChartView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
-    m_renderer.paint(painter, chartLayout(), m_chart, m_options);
+    m_renderer.paint(painter, chartLayout(), *m_chart, m_options);
 }
 
 void StabilityChartView::resizeEvent(QResizeEvent* event) {
@@ -146,8 +154,8 @@ void StabilityChartView::mouseMoveEvent(QMouseEvent* event) {
     const ChartLayout& layout = chartLayout();
     if (!layout.plot.contains(pos)) return;
     const QPointF a = layout.toAxis(pos);
-    if (const auto cell = cellIndexAt(m_chart, a.x(), a.y()))
-        emit cellHovered(a.x(), a.y(), m_chart.at(cell->x(), cell->y()));
+    if (const auto cell = cellIndexAt(*m_chart, a.x(), a.y()))
+        emit cellHovered(a.x(), a.y(), m_chart->at(cell->x(), cell->y()));
 }
 
 void StabilityChartView::mouseReleaseEvent(QMouseEvent* event) {

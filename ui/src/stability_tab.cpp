@@ -72,7 +72,8 @@ bool sameAxes(const ChartAxis& a, const ChartAxis& b) {
 
 }  // namespace
 
-StabilityTab::StabilityTab(QWidget* parent) : QWidget(parent) {
+StabilityTab::StabilityTab(QWidget* parent)
+    : QWidget(parent), m_chart(std::make_shared<const StabilityChart>()) {
     setObjectName(QStringLiteral("stabilityTab"));
     m_axes = new ChartAxisPanel(this);
     m_view = new StabilityChartView(this);
@@ -82,7 +83,9 @@ StabilityTab::StabilityTab(QWidget* parent) : QWidget(parent) {
     layout->addWidget(m_axes);
     layout->addWidget(m_view, 1);
 
-    connect(m_axes, &ChartAxisPanel::frequencyUnitChanged, this, [this] { refresh(); });
+    connect(m_axes, &ChartAxisPanel::frequencyUnitChanged, this, [this] {
+        if (m_hasChart) display();
+    });
     connect(m_view, &StabilityChartView::cellHovered, this,
             [this](double x, double y, const strutt::ChartCell& cell) {
                 const double f = chart().x.isFm() ? frequencyFactor(m_axes->frequencyUnit(), m_scene) : 1.0;
@@ -100,28 +103,24 @@ StabilityTab::StabilityTab(QWidget* parent) : QWidget(parent) {
 
 void StabilityTab::showChart(const strutt::StabilityChart& chart, const strutt::Scene& scene,
                              bool preview) {
+    showChart(std::make_shared<const StabilityChart>(chart), scene, preview);
+}
+
+void StabilityTab::showChart(std::shared_ptr<const strutt::StabilityChart> chart,
+                             const strutt::Scene& scene, bool preview) {
+    m_chart = chart ? std::move(chart) : std::make_shared<const StabilityChart>();
     m_scene = scene;
     m_preview = preview;
     m_hasChart = true;
-    display(chart);
+    display();
 }
 
-const strutt::StabilityChart& StabilityTab::chart() const {
-    return m_viewHoldsModel ? m_view->chart() : m_chart;
-}
+const strutt::StabilityChart& StabilityTab::chart() const { return *m_chart; }
 
-void StabilityTab::refresh() {
-    if (!m_hasChart) return;
-    if (m_viewHoldsModel) {
-        m_chart = m_view->chart();  // the view is about to show something else
-        m_viewHoldsModel = false;
-    }
-    display(m_chart);
-}
-
-void StabilityTab::display(const strutt::StabilityChart& model) {
-    // A finished chart in core units goes to the view as it is (one copy of 80 000 cells is
-    // some milliseconds of the GUI thread); a scaled or coarse one is derived from our copy.
+void StabilityTab::display() {
+    // A finished chart in core units is shared with the view (no copy of its 80 000 cells on
+    // the GUI thread); a scaled or coarse one is derived from it.
+    const StabilityChart& model = *m_chart;
     const double factor = model.x.isFm() ? frequencyFactor(m_axes->frequencyUnit(), m_scene) : 1.0;
     m_stride = 1;
     std::optional<std::pair<StabilityChart, int>> coarse;
@@ -136,14 +135,10 @@ void StabilityTab::display(const strutt::StabilityChart& model) {
     const ChartViewRange range = m_view->viewRange();
     if (!coarse && factor == 1.0) {
         const bool keepRange = sameAxes(old.x, model.x) && sameAxes(old.y, model.y);
-        if (&model != &m_view->chart()) m_view->setChart(model);
-        m_viewHoldsModel = true;
-        m_chart = StabilityChart();
+        if (m_view->sharedChart() != m_chart) m_view->setChart(m_chart);
         if (keepRange) options.viewRange = range;
     } else {
-        if (&model != &m_chart) m_chart = model;
-        m_viewHoldsModel = false;
-        StabilityChart shown = scaledX(coarse ? std::move(coarse->first) : m_chart, factor);
+        StabilityChart shown = coarse ? scaledX(std::move(coarse->first), factor) : scaledX(model, factor);
         const bool keepRange = sameAxes(old.x, shown.x) && sameAxes(old.y, shown.y);
         m_view->setChart(std::move(shown));
         if (keepRange) options.viewRange = range;

@@ -45,13 +45,18 @@ signals:
     /// The coarse preview of the current run (uncomputed cells have computed = false).
     void partialReady(const strutt::StabilityChart& chart);
     void finished(const strutt::StabilityChart& chart);
+    /// The same results, shared (emitted right after partialReady / finished, with the same
+    /// chart): keeping the pointer costs no copy of the cells on the GUI thread. Connect to one
+    /// of the two forms, not both.
+    void partialReadyShared(std::shared_ptr<const strutt::StabilityChart> chart);
+    void finishedShared(std::shared_ptr<const strutt::StabilityChart> chart);
     /// Fraction done of the current run, in [0, 1].
     void progress(double fraction);
     void failed(const QString& message);
 
 private:
     struct Outcome {
-        strutt::StabilityChart chart;
+        std::shared_ptr<const strutt::StabilityChart> chart;  ///< made on the worker thread
         QString error;  ///< non-empty: the run threw
     };
 
@@ -72,3 +77,4 @@ private:
 }  // namespace strutt::ui
 
 Q_DECLARE_METATYPE(strutt::StabilityChart)
+Q_DECLARE_METATYPE(std::shared_ptr<const strutt::StabilityChart>)

@@ -149,8 +149,8 @@ private:
     void scheduleChart();
     void runChart();
     void onSceneEdited(const strutt::Scene& scene);
-    void onPartial(const strutt::StabilityChart& chart);
-    void onFinished(const strutt::StabilityChart& chart);
+    void onPartial(std::shared_ptr<const strutt::StabilityChart> chart);
+    void onFinished(std::shared_ptr<const strutt::StabilityChart> shared);
     void onFailed(const QString& message);
     void onProgress(double fraction);
     void onCellHovered(double x, double y, const strutt::ChartCell& cell);

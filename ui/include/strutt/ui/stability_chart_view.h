@@ -4,6 +4,7 @@
 #include <QMetaType>
 #include <QPointF>
 #include <QWidget>
+#include <memory>
 #include <optional>
 
 #include "strutt/chart.h"
@@ -26,7 +27,12 @@ public:
     /// Keeps the visible range when the axes are unchanged (progressive results of one run),
     /// else shows the whole chart.
     void setChart(strutt::StabilityChart chart);
-    [[nodiscard]] const strutt::StabilityChart& chart() const { return m_chart; }
+    /// The same without a copy: the view shares the (immutable) chart; null shows an empty chart.
+    void setChart(std::shared_ptr<const strutt::StabilityChart> chart);
+    [[nodiscard]] const strutt::StabilityChart& chart() const { return *m_chart; }
+    [[nodiscard]] const std::shared_ptr<const strutt::StabilityChart>& sharedChart() const { return m_chart; }
+    /// The renderer with its cached cell image (rebuilt when the chart or the colouring changes).
+    [[nodiscard]] const StabilityChartRenderer& renderer() const { return m_renderer; }
 
     /// options.viewRange becomes the visible range (clamped); options.size is not used.
     void setOptions(const ChartRenderOptions& options);
@@ -65,7 +71,7 @@ private:
     void applyViewRange(const ChartViewRange& range);
     void invalidateLayout();
 
-    strutt::StabilityChart m_chart;
+    std::shared_ptr<const strutt::StabilityChart> m_chart;  ///< never null
     ChartRenderOptions m_options;
     StabilityChartRenderer m_renderer;
     mutable std::optional<ChartLayout> m_layout;

@@ -3,6 +3,7 @@
 // and the ExportableView adapter of the chart (picture = the renderer's, CSV = the core grid).
 
 #include <QWidget>
+#include <memory>
 
 #include "strutt/chart.h"
 #include "strutt/scene.h"
@@ -27,7 +28,12 @@ public:
     [[nodiscard]] StabilityChartView* chartView() const { return m_view; }
 
     /// Shows a (partial or finished) chart of scene; keeps the zoom when the axes are unchanged.
+    /// Copies the chart (80 000 cells: milliseconds of the GUI thread); prefer the overload below.
     void showChart(const strutt::StabilityChart& chart, const strutt::Scene& scene, bool preview);
+    /// The same, sharing the chart (ChartJobRunner::finishedShared): no copy of the cells when the
+    /// chart is shown in core units.
+    void showChart(std::shared_ptr<const strutt::StabilityChart> chart, const strutt::Scene& scene,
+                   bool preview);
     /// The chart last shown, in core units.
     [[nodiscard]] const strutt::StabilityChart& chart() const;
     [[nodiscard]] bool isPreview() const { return m_preview; }
@@ -46,13 +52,12 @@ signals:
     void cellActivated(int ix, int iy);
 
 private:
-    void refresh();
-    void display(const strutt::StabilityChart& model);
+    void display();
 
     ChartAxisPanel* m_axes = nullptr;
     StabilityChartView* m_view = nullptr;
-    strutt::StabilityChart m_chart;  ///< the core chart, unless the view shows it unchanged
-    bool m_viewHoldsModel = false;   ///< chart() is m_view->chart()
+    /// The core chart (never null); the view shares it when it shows it unchanged.
+    std::shared_ptr<const strutt::StabilityChart> m_chart;
     strutt::Scene m_scene;
     bool m_preview = false;
     bool m_hasChart = false;
