@@ -12,12 +12,14 @@
 #include <QUndoStack>
 
 #include "strutt/model.h"
+#include "strutt/perturbation.h"
 #include "strutt/response.h"
 #include "strutt/scene_io.h"
 #include "strutt/scene_paths.h"
 #include "strutt/ui/accuracy_view.h"
 #include "strutt/ui/exportable_view.h"
 #include "strutt/ui/main_window.h"
+#include "strutt/ui/stability_tab.h"
 #include "strutt/ui/mesh_view.h"
 #include "strutt/ui/modes_view.h"
 #include "strutt/ui/response_view.h"
@@ -147,6 +149,30 @@ TEST_F(ResultViewsFixture, EditsTheFloquetAnalysisDoesNotReadKeepTheChart) {
     EXPECT_FALSE(window.isChartCurrent());  // mu changes the chart: rerun scheduled
     ASSERT_TRUE(chart.wait(kTimeoutMs));
     EXPECT_TRUE(window.isChartCurrent());
+}
+
+TEST_F(ResultViewsFixture, TheChartCarriesTheMultipleScalesTonguesAsLabelledOverlays) {
+    ASSERT_TRUE(window.loadPreset(QStringLiteral("liu-parker-sec5")));
+    QSignalSpy chart(&window, &MainWindow::chartFinished);
+    ASSERT_TRUE(chart.wait(kTimeoutMs));
+    const auto& overlays = window.stabilityTab()->overlays();
+    ASSERT_FALSE(overlays.isEmpty());
+    // The primary 2f3 tongue: its low edge is labelled, and at the largest epsilon it equals the
+    // core's multiple-scales edge.
+    const ChartOverlayCurve* primary = nullptr;
+    for (const auto& c : overlays)
+        if (c.label == QStringLiteral("2f3, s=1")) primary = &c;
+    ASSERT_NE(primary, nullptr);
+    ASSERT_FALSE(primary->points.isEmpty());
+    Scene at = window.scene();
+    at.mesh.epsilon = primary->points.back().y();
+    PerturbationSettings settings;
+    settings.orders = 3;
+    settings.variant = PerturbationVariant::MeanCorrected;
+    const Tongue* t = computePerturbation(GearPairModel(at), settings).find("2f3, s=1");
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(primary->points.back().x(), t->fmLow);
+    EXPECT_TRUE(primary->dashed);
 }
 
 TEST_F(ResultViewsFixture, SweepTabRunsItsControlsRangeUpAndDown) {

@@ -117,6 +117,11 @@ void StabilityTab::showChart(std::shared_ptr<const strutt::StabilityChart> chart
 
 const strutt::StabilityChart& StabilityTab::chart() const { return *m_chart; }
 
+void StabilityTab::setOverlays(QVector<ChartOverlayCurve> overlays) {
+    m_overlays = std::move(overlays);
+    if (m_hasChart) display();
+}
+
 void StabilityTab::display() {
     // A finished chart in core units is shared with the view (no copy of its 80 000 cells on
     // the GUI thread); a scaled or coarse one is derived from it.
@@ -130,6 +135,10 @@ void StabilityTab::display() {
     if (model.x.isFm() && m_axes->frequencyUnit() == FrequencyUnit::Rpm)
         options.xLabel = tr("pinion speed n1 = 60 f_m / N1 (rpm)");
     if (m_stride > 1) options.previewFill = false;  // every cell of the sub-grid is computed
+    options.overlays = m_overlays;
+    if (factor != 1.0)
+        for (ChartOverlayCurve& curve : options.overlays)
+            for (QPointF& p : curve.points) p.setX(p.x() * factor);
 
     const StabilityChart& old = m_view->chart();
     const ChartViewRange range = m_view->viewRange();

@@ -7,6 +7,7 @@
 
 #include "strutt/chart.h"
 #include "strutt/scene.h"
+#include "strutt/ui/chart_render_options.h"
 #include "strutt/ui/chart_axis_panel.h"
 #include "strutt/ui/exportable_view.h"
 
@@ -34,6 +35,9 @@ public:
     /// chart is shown in core units.
     void showChart(std::shared_ptr<const strutt::StabilityChart> chart, const strutt::Scene& scene,
                    bool preview);
+    /// Curves drawn over the chart (multiple-scales tongue edges), x in core units (Hz when fm).
+    void setOverlays(QVector<ChartOverlayCurve> overlays);
+    [[nodiscard]] const QVector<ChartOverlayCurve>& overlays() const { return m_overlays; }
     /// The chart last shown, in core units.
     [[nodiscard]] const strutt::StabilityChart& chart() const;
     [[nodiscard]] bool isPreview() const { return m_preview; }
@@ -62,6 +66,7 @@ private:
     bool m_preview = false;
     bool m_hasChart = false;
     int m_stride = 1;  ///< a preview shows every m_stride-th cell (the coarse pass)
+    QVector<ChartOverlayCurve> m_overlays;
 };
 
 }  // namespace strutt::ui
