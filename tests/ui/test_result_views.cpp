@@ -11,6 +11,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include "strutt/floquet.h"
 #include "strutt/model.h"
 #include "strutt/perturbation.h"
 #include "strutt/response.h"
@@ -173,6 +174,24 @@ TEST_F(ResultViewsFixture, TheChartCarriesTheMultipleScalesTonguesAsLabelledOver
     ASSERT_NE(t, nullptr);
     EXPECT_EQ(primary->points.back().x(), t->fmLow);
     EXPECT_TRUE(primary->dashed);
+}
+
+TEST_F(ResultViewsFixture, HoverReadsTheExponentTheLeadingMultiplierAndTheTongue) {
+    ASSERT_TRUE(window.loadPreset(QStringLiteral("liu-parker-sec5")));
+    QSignalSpy chart(&window, &MainWindow::chartFinished);
+    ASSERT_TRUE(chart.wait(kTimeoutMs));
+    ChartCell cell;
+    cell.computed = true;
+    cell.floquetExponent = 0.5;
+    cell.verdict = Verdict::Unstable;
+    emit window.stabilityTab()->cellHovered(11.4, 0.2, cell);  // inside the primary 2f3 tongue
+    const QString text = window.statusText();
+    Scene at = window.scene();
+    at.mesh.epsilon = 0.2;
+    const FloquetResult r = computeFloquet(at, 11.4, FloquetSettings{});
+    EXPECT_TRUE(text.contains(QStringLiteral("in 2f3, s=1"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QString::number(std::exp(r.multipliers.front().logModulus), 'g', 5)))
+        << text.toStdString();
 }
 
 TEST_F(ResultViewsFixture, SweepTabRunsItsControlsRangeUpAndDown) {

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <exception>
 
+#include "strutt/floquet.h"
 #include "strutt/perturbation.h"
 #include "strutt/scene_io.h"
 #include "strutt/scene_paths.h"
@@ -612,12 +613,58 @@ void MainWindow::onCellHovered(double x, double y, const strutt::ChartCell& cell
                        .arg(x * factor, 0, 'g', 5)
                        .arg(QString::fromStdString(chart.y.name))
                        .arg(y, 0, 'g', 5);
-    if (!cell.computed)
+    if (!cell.computed) {
         text += tr("not computed yet");
-    else
+    } else {
         text += QStringLiteral("\u03c3 = %1 (%2)")
                     .arg(cell.floquetExponent, 0, 'g', 4)
                     .arg(verdictText(cell.verdict));
+        // The leading multiplier at the point itself (one monodromy: tens of microseconds).
+        Scene at = m_shownScene;
+        double fmAt = m_shownSpec.fm;
+        bool ok = true;
+        for (const ChartAxis* axis : {&chart.x, &chart.y}) {
+            const double v = axis == &chart.x ? x : y;
+            if (axis->isFm())
+                fmAt = v;
+            else
+                ok = ok && setNumericField(at, axis->name, v);
+        }
+        if (ok && validate(at).empty()) {
+            try {
+                const FloquetResult r = computeFloquet(at, fmAt, m_shownSpec.settings);
+                if (!r.multipliers.empty()) {
+                    const Multiplier& m = r.multipliers.front();
+                    text += QStringLiteral(", \u03bb\u2081 = %1\u00b7e^(%2 i)")
+                                .arg(std::exp(m.logModulus), 0, 'g', 5)
+                                .arg(m.argument, 0, 'f', 3);
+                }
+            } catch (const std::exception&) {
+            }
+        }
+        // The multiple-scales tongue the point lies in (the dashed overlays: low edge labelled,
+        // high edge next).
+        const auto& overlays = m_stability->overlays();
+        const auto edgeAt = [&](const ChartOverlayCurve& c, double& fmEdge) {
+            for (int i = 1; i < c.points.size(); ++i) {
+                const QPointF a = c.points[i - 1], b = c.points[i];
+                if ((a.y() - y) * (b.y() - y) <= 0 && a.y() != b.y()) {
+                    fmEdge = a.x() + (b.x() - a.x()) * (y - a.y()) / (b.y() - a.y());
+                    return true;
+                }
+            }
+            return false;
+        };
+        for (int k = 0; fm && k + 1 < overlays.size(); ++k) {
+            if (overlays[k].label.isEmpty() || !overlays[k + 1].label.isEmpty()) continue;
+            double lo = 0.0, hi = 0.0;
+            if (edgeAt(overlays[k], lo) && edgeAt(overlays[k + 1], hi) && x >= std::min(lo, hi) &&
+                x <= std::max(lo, hi)) {
+                text += tr(", in %1 (theory)").arg(overlays[k].label);
+                break;
+            }
+        }
+    }
     m_statusLabel->setText(text);
 }
 
