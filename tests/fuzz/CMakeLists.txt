@@ -22,7 +22,8 @@ set(flags -g -O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recov
 add_library(fuzz_scene_io STATIC
   ${root}/core/src/scene.cpp ${root}/core/src/scene_io.cpp ${root}/core/src/scene_json.cpp
   ${root}/core/src/scene_json_parse.cpp ${root}/core/src/scene_file.cpp
-  ${root}/core/src/scene_override.cpp ${root}/core/src/scene_csv.cpp "${presets_cpp}")
+  ${root}/core/src/scene_override.cpp ${root}/core/src/scene_csv.cpp ${root}/core/src/number_text.cpp
+  "${presets_cpp}")
 target_include_directories(fuzz_scene_io PUBLIC ${root}/core/include PRIVATE ${root}/core/src)
 target_link_libraries(fuzz_scene_io PUBLIC nlohmann_json::nlohmann_json)
 target_compile_options(fuzz_scene_io PRIVATE ${flags})
