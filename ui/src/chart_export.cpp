@@ -7,27 +7,16 @@
 
 #include "strutt/ui/stability_chart_renderer.h"
 
+#include "export_checks.h"
+
 namespace strutt::ui {
 namespace {
 
-/// Larger pictures are refused rather than attempted (about 1.6 GB as RGB32).
-constexpr long long kMaxPixels = 400LL * 1000 * 1000;
-
-bool fail(QString* error, const QString& message) {
-    if (error != nullptr) *error = message;
-    return false;
-}
+using detail::fail;
 
 /// Empty string when the options can be drawn, else the reason.
 QString checkOptions(const ChartRenderOptions& options) {
-    const QSize s = options.size;
-    if (s.width() <= 0 || s.height() <= 0)
-        return QStringLiteral("image size %1 x %2 is empty").arg(s.width()).arg(s.height());
-    if (static_cast<long long>(s.width()) * s.height() > kMaxPixels)
-        return QStringLiteral("image size %1 x %2 is too large").arg(s.width()).arg(s.height());
-    if (!(options.dpi > 0) || !std::isfinite(options.dpi))
-        return QStringLiteral("resolution %1 dpi is not positive").arg(options.dpi);
-    return {};
+    return detail::checkExportSize(options.size, options.dpi);
 }
 
 }  // namespace

@@ -5,26 +5,13 @@
 #include <QSvgGenerator>
 #include <cmath>
 
+#include "export_checks.h"
+
 namespace strutt::ui {
 namespace {
 
-/// Larger pictures are refused rather than attempted (about 1.6 GB as RGB32).
-constexpr long long kMaxPixels = 400LL * 1000 * 1000;
-
-bool fail(QString* error, const QString& message) {
-    if (error != nullptr) *error = message;
-    return false;
-}
-
-/// Empty string when the picture can be drawn, else the reason.
-QString checkSize(QSize s, double dpi) {
-    if (s.width() <= 0 || s.height() <= 0)
-        return QStringLiteral("image size %1 x %2 is empty").arg(s.width()).arg(s.height());
-    if (static_cast<long long>(s.width()) * s.height() > kMaxPixels)
-        return QStringLiteral("image size %1 x %2 is too large").arg(s.width()).arg(s.height());
-    if (!(dpi > 0) || !std::isfinite(dpi)) return QStringLiteral("resolution %1 dpi is not positive").arg(dpi);
-    return {};
-}
+using detail::fail;
+QString checkSize(QSize s, double dpi) { return detail::checkExportSize(s, dpi); }
 
 }  // namespace
 
