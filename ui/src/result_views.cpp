@@ -23,6 +23,7 @@
 #include "strutt/ui/response_view.h"
 #include "strutt/ui/stability_tab.h"
 #include "strutt/ui/sweep_view.h"
+#include "number_spin_box.h"
 
 namespace strutt::ui {
 
@@ -55,8 +56,7 @@ private:
 namespace {
 
 QDoubleSpinBox* frequencyBox(QWidget* parent, const QString& tip) {
-    auto* box = new QDoubleSpinBox(parent);
-    box->setDecimals(6);  // a clicked cell's fm is shown (and used) unrounded to 6 digits
+    auto* box = new NumberSpinBox(parent);  // shortest exact text: a clicked fm is used unrounded
     box->setRange(1e-6, 1e9);
     box->setValue(1.0);
     box->setToolTip(tip);
@@ -75,6 +75,11 @@ QSpinBox* countBox(QWidget* parent, int lo, int hi, int value, const QString& ti
 void addLabelled(QHBoxLayout* row, const QString& label, QWidget* w) {
     row->addWidget(new QLabel(label, w->parentWidget()));
     row->addWidget(w);
+    if (dynamic_cast<NumberSpinBox*>(w) != nullptr) {  // frequency: its unit beside it
+        auto* unit = new QLabel(w->parentWidget());
+        unit->setObjectName(QStringLiteral("frequencyUnit"));
+        row->addWidget(unit);
+    }
 }
 
 QString unitText(const Scene& scene) {
@@ -190,7 +195,9 @@ void ResultViews::resetDefaults(const Scene& scene) {
         return std::round(v / scale) * scale;
     };
     const QString unit = unitText(scene);
-    for (QDoubleSpinBox* box : {m_responseFm, m_sweepFrom, m_sweepTo, m_accuracyFm}) box->setSuffix(QStringLiteral(" ") + unit);
+    for (QDoubleSpinBox* box : {m_responseFm, m_sweepFrom, m_sweepTo, m_accuracyFm})
+        for (QLabel* label : box->parentWidget()->findChildren<QLabel*>(QStringLiteral("frequencyUnit")))
+            label->setText(unit);
     m_responseFm->setValue(round4(f1));
     m_accuracyFm->setValue(round4(f1));
     m_sweepFrom->setValue(round4(0.6 * f1));
