@@ -135,6 +135,16 @@ TEST_F(SceneEditorFixture, EachGroupsEditIsOneUndoableCommand) {
     stack.undo();
     EXPECT_EQ(editor.scene(), original);
     EXPECT_FALSE(editor.effectBox("effects.translations")->isChecked());
+
+    // The friction-moment sign (docs/model.md): one undoable command, the box follows.
+    ASSERT_NE(editor.momentSignBox(), nullptr);
+    editor.editMomentSign(MomentSign::Physical);
+    EXPECT_EQ(editor.scene().friction.momentSign, MomentSign::Physical);
+    EXPECT_EQ(editor.momentSignBox()->currentData().toInt(), static_cast<int>(MomentSign::Physical));
+    EXPECT_EQ(stack.count(), 1);  // the three undone commands were discarded by the new one
+    stack.undo();
+    EXPECT_EQ(editor.scene(), original);
+    EXPECT_EQ(editor.momentSignBox()->currentData().toInt(), static_cast<int>(MomentSign::Paper));
 }
 
 struct Bad {

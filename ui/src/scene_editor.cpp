@@ -372,6 +372,26 @@ void SceneEditor::buildLayout() {
                 editBendingForm(static_cast<BendingForm>(m_bendingForm->itemData(index).toInt()));
             });
         }
+        if (title == kFriction) {
+            m_momentSign = new QComboBox(group);
+            m_momentSign->setObjectName(QStringLiteral("friction.moment_sign"));
+            m_momentSign->addItem(tr("paper (Eq. 13 as printed)"), static_cast<int>(MomentSign::Paper));
+            m_momentSign->addItem(tr("physical (Eq. 2, free body)"), static_cast<int>(MomentSign::Physical));
+            const QString tip =
+                tr("Sign of the friction moments L_m: \u2018paper\u2019 follows Eqs. (6), (7) and (13) as "
+                   "printed (the paper's figures); \u2018physical\u2019 the free-body sign of Eq. (2) "
+                   "(docs/model.md)");
+            m_momentSign->setToolTip(tip);
+            auto* label = new QLabel(tr("Moment sign"), group);
+            label->setToolTip(tip);
+            label->setBuddy(m_momentSign);
+            grid->addWidget(label, row, 0);
+            grid->addWidget(m_momentSign, row, 1, 1, 2);
+            ++row;
+            connect(m_momentSign, &QComboBox::activated, this, [this](int index) {
+                editMomentSign(static_cast<MomentSign>(m_momentSign->itemData(index).toInt()));
+            });
+        }
         grid->addWidget(error, row, 0, 1, 3);
         grid->setColumnStretch(1, 1);
         contentLayout->addWidget(group);
@@ -468,6 +488,11 @@ void SceneEditor::showScene() {
         const QSignalBlocker blocker(m_bendingForm);
         m_bendingForm->setCurrentIndex(m_bendingForm->findData(static_cast<int>(m_scene.mesh.bendingForm)));
     }
+    {
+        const QSignalBlocker blocker(m_momentSign);
+        m_momentSign->setCurrentIndex(m_momentSign->findData(static_cast<int>(m_scene.friction.momentSign)));
+        m_momentSign->setEnabled(gearPair);
+    }
     for (auto& e : m_effects) {
         const QSignalBlocker blocker(e.box);
         e.box->setChecked(m_scene.effects.*e.member);
@@ -489,6 +514,7 @@ QStringList SceneEditor::effectPaths() const {
 QString SceneEditor::groupOf(const QString& path) const {
     if (const Field* f = field(path)) return f->group;
     if (path == QStringLiteral("mesh.bending_form")) return kMesh;
+    if (path == QStringLiteral("friction.moment_sign")) return kFriction;
     for (const auto& e : m_effects)
         if (e.path == path) return tr("Effects");
     return {};
@@ -584,6 +610,16 @@ void SceneEditor::editBendingForm(strutt::BendingForm form) {
               tr("Set bending form to %1")
                   .arg(form == BendingForm::Paper ? QStringLiteral("paper") : QStringLiteral("per pair")),
               QStringLiteral("mesh.bending_form"), 0);
+}
+
+void SceneEditor::editMomentSign(strutt::MomentSign sign) {
+    if (m_scene.friction.momentSign == sign) return;
+    Scene after = m_scene;
+    after.friction.momentSign = sign;
+    pushScene(after,
+              tr("Set friction moment sign to %1")
+                  .arg(sign == MomentSign::Paper ? QStringLiteral("paper") : QStringLiteral("physical")),
+              QStringLiteral("friction.moment_sign"), 0);
 }
 
 void SceneEditor::pushScene(const strutt::Scene& after, const QString& what,

@@ -55,6 +55,7 @@ public:
     /// The check box of an effect path, or null.
     [[nodiscard]] QCheckBox* effectBox(const QString& path) const;
     [[nodiscard]] QComboBox* bendingFormBox() const { return m_bendingForm; }
+    [[nodiscard]] QComboBox* momentSignBox() const { return m_momentSign; }
     /// The unit shown next to a field ("N/m", "kg", "" for dimensionless quantities).
     [[nodiscard]] QString unitOf(const QString& path) const;
     /// The message about the last rejected value; empty when every field is valid.
@@ -70,6 +71,7 @@ public:
     bool editEffect(const QString& path, bool on);
     /// Sets the bending form (undo command).
     void editBendingForm(strutt::BendingForm form);
+    void editMomentSign(strutt::MomentSign sign);
 
     /// Replaces the scene without a command and shows it; for the undo commands.
     void applyScene(const strutt::Scene& scene);
@@ -110,6 +112,7 @@ private:
     std::vector<QGroupBox*> m_gearGroups;  ///< hidden for Hill scenes
     QGroupBox* m_hillGroup = nullptr;      ///< shown for Hill scenes only
     QComboBox* m_bendingForm = nullptr;
+    QComboBox* m_momentSign = nullptr;
     QLabel* m_nameLabel = nullptr;
     QLabel* m_descriptionLabel = nullptr;
     QLabel* m_errorLabel = nullptr;
