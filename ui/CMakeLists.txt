@@ -22,6 +22,7 @@ add_library(strutt_ui
   src/session.cpp
   src/export_dialog.cpp
   src/result_views.cpp
+  src/tongue_overlays.cpp
   src/exportable_view.cpp src/view_plot.cpp src/mesh_view.cpp src/modes_view.cpp src/accuracy_view.cpp src/response_view.cpp src/sweep_view.cpp
   # Listed so that AUTOMOC finds the Q_OBJECT headers outside src/.
   include/strutt/ui/stability_chart_view.h

@@ -266,19 +266,7 @@ TEST(PiecewiseResponse, GrazingDoubleCrossingInsideOneSubStepIsFound) {
 }
 
 TEST(PiecewiseResponse, ZenoEndsWithStatus) {
-    Scene s = presetScene("liu-parker-sec5");
-    s.friction.mu = 0;
-    s.friction.beta = 0;
-    s.mesh.epsilon = 0;
-    for (GearBody* b : {&s.pinion, &s.gear}) {
-        const double w2 = b->ky / b->mass;
-        b->mass = 1e12;
-        b->ky = b->kx = w2 * 1e12;
-    }
-    s.effects.damping = false;
-    s.effects.contactLoss = true;
-    s.load.torque = 0;
-    s.load.backlash = 1e-12;
+    const Scene s = responsetest::impactScene(1e-12);
     ResponseSpec sp;
     sp.fm = 1e-3;
     sp.periods = 1.0;
