@@ -352,42 +352,41 @@ void SceneEditor::buildLayout() {
             grid->addWidget(makeUnit(f, group), row, 2);
             ++row;
         }
+        // A labelled choice (enum field) spanning the value and unit columns.
+        const auto addChoice = [&](const QString& path, const QString& text, const QString& tip,
+                                   const QList<QPair<QString, int>>& items) {
+            auto* box = new QComboBox(group);
+            box->setObjectName(path);
+            for (const auto& [name, value] : items) box->addItem(name, value);
+            box->setToolTip(tip);
+            auto* label = new QLabel(text, group);
+            label->setToolTip(tip);
+            label->setBuddy(box);
+            grid->addWidget(label, row, 0);
+            grid->addWidget(box, row, 1, 1, 2);
+            ++row;
+            return box;
+        };
         if (title == kMesh) {
-            m_bendingForm = new QComboBox(group);
-            m_bendingForm->setObjectName(QStringLiteral("mesh.bending_form"));
-            m_bendingForm->addItem(tr("paper (Eqs. 5, 16)"), static_cast<int>(BendingForm::Paper));
-            m_bendingForm->addItem(tr("per pair (Eq. 4)"), static_cast<int>(BendingForm::PerPair));
-            const QString tip =
+            m_bendingForm = addChoice(
+                QStringLiteral("mesh.bending_form"), tr("Bending form"),
                 tr("How \u03b2 enters the double-contact ramp: \u2018paper\u2019 keeps k_m constant "
                    "in the ramp as Eqs. (5) and (16) print it; \u2018per pair\u2019 applies "
-                   "k_i = k\u0303_i (1 + sgn(v_i) \u03b2) at every instant (first order of Eq. 4)");
-            m_bendingForm->setToolTip(tip);
-            auto* label = new QLabel(tr("Bending form"), group);
-            label->setToolTip(tip);
-            label->setBuddy(m_bendingForm);
-            grid->addWidget(label, row, 0);
-            grid->addWidget(m_bendingForm, row, 1, 1, 2);
-            ++row;
+                   "k_i = k\u0303_i (1 + sgn(v_i) \u03b2) at every instant (first order of Eq. 4)"),
+                {{tr("paper (Eqs. 5, 16)"), static_cast<int>(BendingForm::Paper)},
+                 {tr("per pair (Eq. 4)"), static_cast<int>(BendingForm::PerPair)}});
             connect(m_bendingForm, &QComboBox::activated, this, [this](int index) {
                 editBendingForm(static_cast<BendingForm>(m_bendingForm->itemData(index).toInt()));
             });
         }
         if (title == kFriction) {
-            m_momentSign = new QComboBox(group);
-            m_momentSign->setObjectName(QStringLiteral("friction.moment_sign"));
-            m_momentSign->addItem(tr("paper (Eq. 13 as printed)"), static_cast<int>(MomentSign::Paper));
-            m_momentSign->addItem(tr("physical (Eq. 2, free body)"), static_cast<int>(MomentSign::Physical));
-            const QString tip =
+            m_momentSign = addChoice(
+                QStringLiteral("friction.moment_sign"), tr("Moment sign"),
                 tr("Sign of the friction moments L_m: \u2018paper\u2019 follows Eqs. (6), (7) and (13) as "
                    "printed (the paper's figures); \u2018physical\u2019 the free-body sign of Eq. (2) "
-                   "(docs/model.md)");
-            m_momentSign->setToolTip(tip);
-            auto* label = new QLabel(tr("Moment sign"), group);
-            label->setToolTip(tip);
-            label->setBuddy(m_momentSign);
-            grid->addWidget(label, row, 0);
-            grid->addWidget(m_momentSign, row, 1, 1, 2);
-            ++row;
+                   "(docs/model.md)"),
+                {{tr("paper (Eq. 13 as printed)"), static_cast<int>(MomentSign::Paper)},
+                 {tr("physical (Eq. 2, free body)"), static_cast<int>(MomentSign::Physical)}});
             connect(m_momentSign, &QComboBox::activated, this, [this](int index) {
                 editMomentSign(static_cast<MomentSign>(m_momentSign->itemData(index).toInt()));
             });
