@@ -428,28 +428,25 @@ void PiecewisePropagator::accumulateRows(const Map& m, const Vec7& w, int mode, 
     const double off = mode == kPwBack ? m_B : 0.0;
     const Eigen::Vector4d uq = m.uRows * ws;
     noteU(w(0));
-    double iu = 0, iu2 = 0;
-    for (int q = 0; q < 4; ++q) {
-        const double u = uq(q) - off;
-        const double du = u - m_set.uReference;
-        iu += kGaussWeight[q] * du;
-        iu2 += kGaussWeight[q] * du * du;
-        noteU(u);
-    }
-    accumulator.intU += h * iu;
-    accumulator.intU2 += h * iu2;
-    accumulator.time += h;
-    if (mode != kPwDrive) accumulator.lossTime += h;
+    accumulateGauss({uq(0) - off, uq(1) - off, uq(2) - off, uq(3) - off}, h, mode);
 }
 
 void PiecewisePropagator::accumulateExpansion(const Expansion& e, double t1, int mode) {
-    const double len = t1 * e.H;
     noteU(e.c[0](0));
-    double iu = 0, iu2 = 0;
+    std::array<double, 4> uq{};
     for (int q = 0; q < 4; ++q) {
         const double t = t1 * kGaussNode[q];
         double u = e.c[static_cast<std::size_t>(e.terms - 1)](0);
         for (int k = e.terms - 2; k >= 0; --k) u = u * t + e.c[static_cast<std::size_t>(k)](0);
+        uq[static_cast<std::size_t>(q)] = u;
+    }
+    accumulateGauss(uq, t1 * e.H, mode);
+}
+
+void PiecewisePropagator::accumulateGauss(const std::array<double, 4>& uq, double len, int mode) {
+    double iu = 0, iu2 = 0;
+    for (int q = 0; q < 4; ++q) {
+        const double u = uq[static_cast<std::size_t>(q)];
         const double du = u - m_set.uReference;
         iu += kGaussWeight[q] * du;
         iu2 += kGaussWeight[q] * du * du;

@@ -119,6 +119,8 @@ private:
     bool eventStep(const Sub& sub, double tau0);
     void accumulateRows(const Map& m, const Vec7& w, int mode, double h);
     void accumulateExpansion(const Expansion& e, double t1, int mode);
+    /// Eq. (55) integrals, extremes and loss time from u at the 4 Gauss nodes of a piece of length len.
+    void accumulateGauss(const std::array<double, 4>& uq, double len, int mode);
     void noteU(double u);
     void hermiteExtremes(const Vec7& wa, const Vec7& wb, double h);
     int classifyState(const Vec7& w, int previous) const;
