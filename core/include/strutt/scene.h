@@ -54,6 +54,14 @@ struct MeshParams {
     double gamma = 0.28;        ///< phase at which the next pair enters contact
     BendingForm bendingForm = BendingForm::Paper;
     std::optional<StiffnessTable> table;  ///< replaces the rectangular waveform when set
+    /// Tooth surface deviation g_i of Eq. (13), one constant per tooth pair, in length units (m
+    /// for SI). Entry n is pair n + 1 in the stiffness-table numbering: pair 1 is at the pitch
+    /// point at phase 0 (recess), pair 2 the approaching one a base pitch behind, pair 3 (and 4)
+    /// one (two) base pitches ahead of pair 1. Pair i touches on the drive side when
+    /// delta > g_i and on the back side when delta < g_i - B, so g_i > 0 is material removed.
+    /// Missing entries are 0; empty (the paper's study) means all g_i = 0. JSON
+    /// mesh.surface_deviation. Used by the nonlinear response only.
+    std::vector<double> surfaceDeviation;
     bool operator==(const MeshParams&) const = default;
 };
 
