@@ -7,8 +7,10 @@
 #include <QThreadPool>
 #include <QTabWidget>
 #include <QTimer>
+#include <QWheelEvent>
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 #include <memory>
@@ -26,24 +28,38 @@ namespace {
 
 constexpr int kScreenshotTimeoutMs = 300000;
 
-/// Event-loop gaps of the GUI thread: a 1 ms timer records the time between its ticks.
+/// CPU time of the calling thread, ms.
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+/// Event-loop gaps of the GUI thread: a 1 ms timer records the time between its ticks, and the
+/// GUI thread's CPU time in each gap (a long gap with little CPU: the thread waited for a core).
 struct GapRecorder {
     std::vector<double> gaps;  ///< ms
     std::vector<double> ends;  ///< end of each gap, ms since start()
+    std::vector<double> cpu;   ///< GUI-thread CPU time in each gap, ms
     QElapsedTimer last;
     QElapsedTimer since;
+    double lastCpu = 0.0;
     void start() {
         gaps.clear();
         ends.clear();
+        cpu.clear();
         last.invalidate();
         since.start();
     }
     void tick() {
+        const double now = threadCpuMs();
         if (last.isValid()) {
             gaps.push_back(static_cast<double>(last.nsecsElapsed()) * 1e-6);
             ends.push_back(static_cast<double>(since.nsecsElapsed()) * 1e-6);
+            cpu.push_back(now - lastCpu);
         }
         last.start();
+        lastCpu = now;
     }
     /// Prints n, max, p99, p50 and the five largest gaps; returns max.
     double report(const char* what) const {
@@ -60,9 +76,9 @@ struct GapRecorder {
         std::vector<std::size_t> order(gaps.size());
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
         std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return gaps[x] > gaps[y]; });
-        std::printf("  largest gaps (ms @ ms since start):");
+        std::printf("  largest gaps (ms @ ms since start, GUI-thread CPU ms in it):");
         for (std::size_t i = 0; i < std::min<std::size_t>(5, order.size()); ++i)
-            std::printf(" %.1f@%.0f", gaps[order[i]], ends[order[i]]);
+            std::printf(" %.1f@%.0f(cpu %.1f)", gaps[order[i]], ends[order[i]], cpu[order[i]]);
         std::printf("\n");
         return max;
     }
@@ -102,7 +118,10 @@ private:
 /// --measure-latency: the window's 400 x 200 chart runs twice in the background, first at
 /// start-up (window creation, first paints included), then again as after an edit (the preset
 /// reloaded). Each phase lasts until 0.5 s after chartFinished, so the final repaint counts.
-/// Exit code 1 when the rerun's largest gap exceeds 16 ms.
+/// A third phase zooms the finished chart (20 wheel notches, in then out, 60 ms apart; each step
+/// repaints with the previous line layer scaled, then with the exact one) and reports its
+/// paints; it does not count for the exit code. Exit code 1 when the rerun's largest gap
+/// exceeds 16 ms.
 int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
     auto* recorder = new GapRecorder;
     auto* ticker = new QTimer(&app);
@@ -116,6 +135,7 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
     int exitCode = 0;
     QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&] {
         QTimer::singleShot(500, &app, [&] {
+            if (phase == 2) return;
             if (phase == 0) {
                 recorder->report("start-up run (window creation included)");
                 paints->report();
@@ -129,7 +149,23 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
             const double max = recorder->report("rerun");
             paints->report();
             exitCode = max > 16.0 ? 1 : 0;
-            QApplication::exit(exitCode);
+            phase = 2;
+            recorder->start();
+            paints->paints.clear();
+            paints->since.start();
+            auto* view = window.chartView();
+            for (int k = 0; k < 20; ++k)
+                QTimer::singleShot(60 * (k + 1), view, [view, k] {
+                    const QPointF at = view->chartLayout().plot.center();
+                    QWheelEvent e(at, view->mapToGlobal(at), QPoint(), QPoint(0, k < 10 ? 120 : -120),
+                                  Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+                    QCoreApplication::sendEvent(view, &e);
+                });
+            QTimer::singleShot(60 * 21 + 500, &app, [&] {
+                recorder->report("zoom (not in the exit code)");
+                paints->report();
+                QApplication::exit(exitCode);
+            });
         });
     });
     std::printf("chart %d x %d of %s, GUI thread = event loop; %d worker threads\n", 400, 200,

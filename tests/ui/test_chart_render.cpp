@@ -12,6 +12,7 @@
 #include <QXmlStreamReader>
 #include <algorithm>
 #include <iostream>
+#include <memory>
 
 #include "strutt/ui/chart_export.h"
 #include "strutt/ui/stability_chart_renderer.h"
@@ -312,6 +313,91 @@ TEST(ChartRender, CellImageIsCachedUntilTheChartChanges) {
     renderer.invalidateCache();  // cells changed in place
     paintWith(renderer, changed, o);
     EXPECT_EQ(renderer.cellImageBuilds(), 4);
+}
+
+// A cell image built elsewhere (the chart job's worker) is used as it is: the picture equals the
+// renderer's own, and the renderer builds nothing. Counts that do not fit are refused.
+TEST(ChartRender, AdoptedCellImageIsUsedWithoutABuild) {
+    const StabilityChart chart = syntheticChart();
+    const ChartRenderOptions o = syntheticOptions();
+    const StabilityChartRenderer own;
+    const QImage expected = paintWith(own, chart, o);
+    ASSERT_TRUE(own.cellImage());
+    auto built = std::make_shared<const ChartCellImage>(
+        StabilityChartRenderer::buildCellImage(chart, o.quantity, o.previewFill));
+    EXPECT_TRUE(built->image == own.cellImage()->image);
+    EXPECT_TRUE(built->grey == own.cellImage()->grey);
+
+    const StabilityChartRenderer renderer;
+    renderer.adoptCellImage(chart, built);
+    EXPECT_TRUE(paintWith(renderer, chart, o) == expected);
+    EXPECT_EQ(renderer.cellImageBuilds(), 0);
+    EXPECT_EQ(renderer.cellImage(), built);
+
+    StabilityChart other = syntheticChart();
+    other.x.count = 20;
+    other.cells.resize(20 * 30);
+    const StabilityChartRenderer refusing;
+    refusing.adoptCellImage(other, built);
+    EXPECT_FALSE(refusing.cellImage());
+}
+
+// The line layer (boundaries and overlays stroked into a transparent image off the GUI thread)
+// blits to the picture the direct strokes give, within 2 of 255 per channel (premultiplied
+// rounding), and is used only for the layout it was made for.
+TEST(ChartRender, LineLayerBlitsTheDirectlyStrokedLines) {
+    const StabilityChart chart = syntheticChart();
+    ChartRenderOptions o = syntheticOptions();
+    const QImage direct = paintWith(StabilityChartRenderer(), chart, o);
+    QImage device(o.size, QImage::Format_RGB32);
+    const ChartLayout layout = layoutFor(chart, o, device);
+    auto layer = std::make_shared<const ChartLineLayer>(StabilityChartRenderer::buildLineLayer(layout, chart, o));
+    ASSERT_FALSE(layer->image.isNull());
+    EXPECT_EQ(layer->image.size(), layout.plot.size().toSize());
+    EXPECT_TRUE(StabilityChartRenderer::lineLayerFits(*layer, layout, chart, o, 1.0));
+
+    const StabilityChartRenderer renderer;
+    renderer.adoptLineLayer(layer);
+    const QImage blitted = paintWith(renderer, chart, o);
+    EXPECT_EQ(renderer.lineLayerBlits(), 1);
+    EXPECT_EQ(renderer.directLinePaints(), 0);
+    int worst = 0;
+    long long dark = 0;
+    for (int y = 0; y < direct.height(); ++y)
+        for (int x = 0; x < direct.width(); ++x) {
+            worst = std::max(worst, maxChannelDifference(direct.pixel(x, y), blitted.pixel(x, y)));
+            dark += qGray(blitted.pixel(x, y)) < 60 ? 1 : 0;
+        }
+    EXPECT_LE(worst, 2);
+    EXPECT_GT(dark, 200);  // the lines are there
+
+    ChartRenderOptions zoomed = o;  // another range, overlays or chart: stroked directly
+    zoomed.viewRange = {2.0, 4.0, 0.05, 0.2};
+    EXPECT_TRUE(paintWith(renderer, chart, zoomed) == renderChartImage(chart, zoomed).convertToFormat(QImage::Format_RGB32));
+    ChartRenderOptions noOverlays = o;
+    noOverlays.overlays.clear();
+    EXPECT_FALSE(StabilityChartRenderer::lineLayerFits(*layer, layout, chart, noOverlays, 1.0));
+    const StabilityChart copy = chart;
+    EXPECT_FALSE(StabilityChartRenderer::lineLayerFits(*layer, layout, copy, o, 1.0));
+    EXPECT_EQ(renderer.lineLayerBlits(), 1);
+    EXPECT_EQ(renderer.directLinePaints(), 1);
+
+    ChartRenderOptions step = o;  // a zoom step (factor 1 / 0.85): the layer scaled, no strokes
+    const ChartViewRange e = layout.extent;
+    const double cx = 0.5 * (e.xMin + e.xMax), cy = 0.5 * (e.yMin + e.yMax);
+    step.viewRange = {cx - 0.425 * e.width(), cx + 0.425 * e.width(), cy - 0.425 * e.height(), cy + 0.425 * e.height()};
+    const QImage scaled = paintWith(renderer, chart, step);
+    EXPECT_EQ(renderer.approximateLinePaints(), 1);
+    EXPECT_EQ(renderer.directLinePaints(), 1);
+    long long scaledDark = 0;
+    const QImage steppedDirect = renderChartImage(chart, step).convertToFormat(QImage::Format_RGB32);
+    long long directDark = 0;
+    for (int y = 0; y < scaled.height(); ++y)
+        for (int x = 0; x < scaled.width(); ++x) {
+            scaledDark += qGray(scaled.pixel(x, y)) < 60 ? 1 : 0;
+            directDark += qGray(steppedDirect.pixel(x, y)) < 60 ? 1 : 0;
+        }
+    EXPECT_GT(scaledDark, directDark / 2);  // the lines are there, about as many
 }
 
 // Every cell is one crisp block: at a deep zoom each visible cell is a single colour up to its

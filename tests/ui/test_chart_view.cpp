@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QMouseEvent>
+#include <QTest>
 #include <QWheelEvent>
 #include <memory>
 #include <vector>
@@ -164,6 +165,52 @@ TEST_F(ViewFixture, RepaintsReuseTheCellImageUntilTheChartChanges) {
     view.setChart(nullptr);  // an empty chart, not a crash
     (void)view.grab();
     EXPECT_TRUE(view.chart().cells.empty());
+}
+
+// New content is painted once its boundary and overlay layer has been stroked off the GUI
+// thread; that repaint (and later ones) blits it, with the picture of direct strokes. A zoom
+// step repaints at once with the old layer scaled and then gets the exact layer of its range.
+TEST_F(ViewFixture, NewContentWaitsForItsLineLayerThenBlitsIt) {
+    constexpr int kTimeoutMs = 20000;
+    view.show();
+    view.setChart(std::make_shared<const StabilityChart>(chart));
+    EXPECT_TRUE(view.isPreparing());
+    const auto layerFits = [this] {
+        const auto& layer = view.renderer().lineLayer();
+        return layer && StabilityChartRenderer::lineLayerFits(*layer, view.chartLayout(), view.chart(),
+                                                              view.options(), view.devicePixelRatioF());
+    };
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !view.isPreparing() && layerFits(); }, kTimeoutMs));
+    const int direct = view.renderer().directLinePaints();
+    const int blits = view.renderer().lineLayerBlits();
+    const QImage blitted = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    EXPECT_EQ(view.renderer().directLinePaints(), direct);
+    EXPECT_EQ(view.renderer().lineLayerBlits(), blits + 1);
+
+    view.renderer().invalidateCache();  // drops the layer: the lines stroked directly
+    const QImage stroked = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
+    EXPECT_EQ(view.renderer().directLinePaints(), direct + 1);
+    ASSERT_EQ(blitted.size(), stroked.size());
+    int worst = 0;
+    for (int y = 0; y < blitted.height(); ++y)
+        for (int x = 0; x < blitted.width(); ++x)
+            worst = std::max(worst, maxChannelDifference(blitted.pixel(x, y), stroked.pixel(x, y)));
+    EXPECT_LE(worst, 2);
+
+    ASSERT_TRUE(QTest::qWaitFor(layerFits, kTimeoutMs));
+    wheel(view, view.chartLayout().plot.center(), 120);
+    EXPECT_FALSE(view.isPreparing());  // a zoom is not held back
+    EXPECT_FALSE(layerFits());
+    const int beforeZoomPaint = view.renderer().directLinePaints();
+    const int scaledBefore = view.renderer().approximateLinePaints();
+    (void)view.grab();  // one notch: the old layer scaled by 1 / 0.85, no strokes
+    EXPECT_EQ(view.renderer().directLinePaints(), beforeZoomPaint);
+    EXPECT_EQ(view.renderer().approximateLinePaints(), scaledBefore + 1);
+    ASSERT_TRUE(QTest::qWaitFor(layerFits, kTimeoutMs));
+    const int directAfter = view.renderer().directLinePaints(), blitsAfter = view.renderer().lineLayerBlits();
+    (void)view.grab();
+    EXPECT_EQ(view.renderer().directLinePaints(), directAfter);
+    EXPECT_EQ(view.renderer().lineLayerBlits(), blitsAfter + 1);
 }
 
 }  // namespace

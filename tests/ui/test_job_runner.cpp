@@ -2,6 +2,8 @@
 // nothing, destruction mid-run neither crashes nor hangs. Waits with QSignalSpy / qWaitFor.
 #include <gtest/gtest.h>
 
+#include <QImage>
+#include <QPainter>
 #include <QSignalSpy>
 #include <QTest>
 #include <QThreadPool>
@@ -9,7 +11,9 @@
 #include <vector>
 
 #include "strutt/scene_io.h"
+#include "strutt/ui/chart_defaults.h"
 #include "strutt/ui/chart_job_runner.h"
+#include "strutt/ui/stability_chart_view.h"
 
 namespace strutt::ui::test {
 namespace {
@@ -86,6 +90,47 @@ TEST(ChartJobRunner, SharedSignalsCarryTheSameChart) {
     ASSERT_GE(previews.size(), 1u);
     ASSERT_TRUE(previews[0]);
     EXPECT_LT(previews[0]->computedCells, shared[0]->computedCells);
+}
+
+// The finished result carries its heat map, made on the worker: pixel for pixel the image the
+// renderer builds on the GUI thread for the Stability tab's colouring, and a view showing the
+// result repaints without building it.
+TEST(ChartJobRunner, FinishedResultCarriesTheReadyCellImage) {
+    ChartJobRunner runner;
+    std::vector<std::shared_ptr<const StabilityChart>> shared;
+    QObject::connect(&runner, &ChartJobRunner::finishedShared,
+                     [&](std::shared_ptr<const StabilityChart> c) { shared.push_back(std::move(c)); });
+    QSignalSpy results(&runner, &ChartJobRunner::finishedResult);
+    runner.start(sec5(), smallSpec());
+    ASSERT_TRUE(results.wait(kTimeoutMs));
+    ASSERT_EQ(results.count(), 1);
+    const ChartResult result = results.at(0).at(0).value<ChartResult>();
+    ASSERT_TRUE(result.chart);
+    ASSERT_TRUE(result.cellImage);
+    ASSERT_EQ(shared.size(), 1u);
+    EXPECT_EQ(result.chart, shared[0]);  // the same chart as the other signals
+
+    const ChartRenderOptions options = chartOptions(*result.chart, sec5(), false);
+    const StabilityChartRenderer gui;
+    QImage picture(900, 600, QImage::Format_RGB32);
+    {
+        QPainter p(&picture);
+        gui.paint(p, QRectF(0, 0, 900, 600), *result.chart, options);
+    }
+    ASSERT_EQ(gui.cellImageBuilds(), 1);
+    ASSERT_TRUE(gui.cellImage());
+    EXPECT_EQ(result.cellImage->image.size(), QSize(40, 10));
+    EXPECT_TRUE(result.cellImage->image == gui.cellImage()->image);
+    EXPECT_TRUE(result.cellImage->grey == gui.cellImage()->grey);
+
+    StabilityChartView view;
+    view.resize(900, 600);
+    view.setOptions(options);
+    view.setChart(result.chart, result.cellImage);
+    (void)view.grab();
+    (void)view.grab();
+    EXPECT_EQ(view.renderer().cellImageBuilds(), 0);
+    EXPECT_EQ(view.renderer().cellImage(), result.cellImage);
 }
 
 TEST(ChartJobRunner, OnlyTheNewestRunIsDelivered) {

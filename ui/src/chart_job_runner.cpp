@@ -63,6 +63,10 @@ void ChartJobRunner::start(strutt::Scene scene, strutt::ChartSpec spec) {
             Outcome outcome;
             try {
                 outcome.chart = std::make_shared<const StabilityChart>(computeStabilityChart(scene, spec, control));
+                // The heat map too, so that the GUI thread only blits it (issue #5).
+                if (!control.stop.stop_requested())
+                    outcome.cellImage = std::make_shared<const ChartCellImage>(StabilityChartRenderer::buildCellImage(
+                        *outcome.chart, ChartRenderOptions::Quantity::FloquetExponent, false));
             } catch (const std::exception& e) {
                 outcome.error = QString::fromStdString(e.what());
                 if (outcome.error.isEmpty()) outcome.error = QStringLiteral("chart failed");
@@ -94,6 +98,7 @@ void ChartJobRunner::deliver(quint64 generation, const Outcome& outcome) {
         const std::shared_ptr<const StabilityChart> chart = outcome.chart;  // outlives the slots
         emit finished(*chart);
         if (generation == m_generation) emit finishedShared(chart);  // unless a slot restarted
+        if (generation == m_generation) emit finishedResult(ChartResult{chart, outcome.cellImage});
     } else if (outcome.error.isEmpty()) {
         emit failed(QStringLiteral("chart failed"));
     } else

@@ -88,7 +88,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosaveNow);
     // The shared-pointer signals: the GUI thread never deep-copies a chart (docs/PERFORMANCE.md).
     connect(m_runner, &ChartJobRunner::partialReadyShared, this, &MainWindow::onPartial);
-    connect(m_runner, &ChartJobRunner::finishedShared, this, &MainWindow::onFinished);
+    connect(m_runner, &ChartJobRunner::finishedResult, this, &MainWindow::onFinished);
     connect(m_runner, &ChartJobRunner::failed, this, &MainWindow::onFailed);
     connect(m_runner, &ChartJobRunner::progress, this, &MainWindow::onProgress);
     connect(m_stability, &StabilityTab::cellHovered, this, &MainWindow::onCellHovered);
@@ -543,11 +543,12 @@ void MainWindow::onPartial(std::shared_ptr<const strutt::StabilityChart> chart) 
     m_stability->showChart(std::move(chart), m_chartScene, true);
 }
 
-void MainWindow::onFinished(std::shared_ptr<const strutt::StabilityChart> shared) {
+void MainWindow::onFinished(const strutt::ui::ChartResult& result) {
+    const std::shared_ptr<const strutt::StabilityChart> shared = result.chart;  // outlives the call
     const strutt::StabilityChart& chart = *shared;
     m_shownScene = m_chartScene;
     m_shownSpec = m_chartSpec;
-    m_stability->showChart(shared, m_chartScene, false);
+    m_stability->showChart(shared, m_chartScene, false, result.cellImage);
     setRunning(false);
     m_progressBar->setValue(kProgressSteps);
     m_chartCurrent = chart.status != Status::Cancelled;

@@ -145,17 +145,17 @@ void paintCellsVector(QPainter& p, const ChartLayout& layout, const StabilityCha
 }
 
 /// The kind and colour of cell (ix, iy), as paintCellsVector decides them.
-CellKind classify(const StabilityChart& chart, const ChartLayout& layout, const ChartRenderOptions& o,
+CellKind classify(const StabilityChart& chart, const ChartColorScale& scale, const ChartRenderOptions& o,
                   bool haveCells, int ix, int iy, QColor& c) {
     if (!haveCells) return CellKind::Uncomputed;
     const ChartCell& cell = chart.at(ix, iy);
     if (cell.computed) {
-        c = layout.colorScale.color(ChartColorScale::cellValue(cell, o.quantity));
+        c = scale.color(ChartColorScale::cellValue(cell, o.quantity));
         return c.isValid() ? CellKind::Colored : CellKind::Failed;
     }
     if (o.previewFill) {
         if (const ChartCell* source = nearestComputed(chart, ix, iy)) {
-            c = layout.colorScale.color(ChartColorScale::cellValue(*source, o.quantity));
+            c = scale.color(ChartColorScale::cellValue(*source, o.quantity));
             if (c.isValid()) return CellKind::Preview;
         }
     }
@@ -304,6 +304,14 @@ void paintCurves(QPainter& p, const ChartLayout& layout, const StabilityChart& c
     p.restore();
 }
 
+bool sameOverlays(const QVector<ChartOverlayCurve>& a, const QVector<ChartOverlayCurve>& b) {
+    if (a.size() != b.size()) return false;
+    if (a.constData() == b.constData()) return true;
+    for (qsizetype i = 0; i < a.size(); ++i)
+        if (a[i].label != b[i].label || a[i].dashed != b[i].dashed || a[i].points != b[i].points) return false;
+    return true;
+}
+
 /// Where a line of integer width w near v covers whole pixel rows/columns (odd widths on a
 /// pixel centre, even ones on a pixel edge), so that it stays crisp.
 double crisp(double v, double w) {
@@ -391,46 +399,42 @@ void paintOverlayLabels(QPainter& p, const ChartLayout& layout) {
 }  // namespace
 
 void StabilityChartRenderer::invalidateCache() const {
-    m_cacheValid = false;
-    m_cache.image = QImage();
-    m_cache.grey.clear();
+    m_cells.reset();
+    m_cellsData = nullptr;
+    m_lines.reset();
 }
 
-const StabilityChartRenderer::CellCache& StabilityChartRenderer::cellCache(
-    const ChartLayout& layout, const StabilityChart& chart, const ChartRenderOptions& o, bool flipX,
-    bool flipY) const {
-    const ChartColorScale& s = layout.colorScale;
-    CellCache& c = m_cache;
-    if (m_cacheValid && c.cells == chart.cells.data() && c.cellCount == chart.cells.size() &&
-        c.nx == chart.x.count && c.ny == chart.y.count && c.flipX == flipX && c.flipY == flipY &&
-        c.quantity == o.quantity && c.previewFill == o.previewFill && c.s0 == s.linearScale() &&
-        c.lowest == s.lowest() && c.highest == s.highest())
-        return c;
-    ++m_builds;
-    c.cells = chart.cells.data();
+ChartCellImage StabilityChartRenderer::buildCellImage(const StabilityChart& chart,
+                                                      ChartRenderOptions::Quantity quantity,
+                                                      bool previewFill) {
+    ChartRenderOptions o;
+    o.quantity = quantity;
+    o.previewFill = previewFill;
+    const ChartColorScale s = ChartColorScale::forChart(chart, quantity);
+    ChartCellImage c;
     c.cellCount = chart.cells.size();
     c.nx = chart.x.count;
     c.ny = chart.y.count;
-    c.flipX = flipX;
-    c.flipY = flipY;
-    c.quantity = o.quantity;
-    c.previewFill = o.previewFill;
+    // Device orientation: pixel x grows with the axis value, pixel y falls with it.
+    c.flipX = axisSpacing(chart.x) < 0.0;
+    c.flipY = axisSpacing(chart.y) > 0.0;
+    c.quantity = quantity;
+    c.previewFill = previewFill;
     c.s0 = s.linearScale();
     c.lowest = s.lowest();
     c.highest = s.highest();
-    c.grey.clear();
     const int nx = std::max(chart.x.count, 0), ny = std::max(chart.y.count, 0);
     c.image = nx > 0 && ny > 0 ? QImage(nx, ny, QImage::Format_RGB32) : QImage();
     const bool haveCells = chart.cells.size() >= static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
     const QRgb uncomputed = kUncomputedFill.rgb(), failed = kFailedFill.rgb();
     for (int iy = 0; iy < ny && !c.image.isNull(); ++iy) {
-        auto* line = reinterpret_cast<QRgb*>(c.image.scanLine(flipY ? ny - 1 - iy : iy));
+        auto* line = reinterpret_cast<QRgb*>(c.image.scanLine(c.flipY ? ny - 1 - iy : iy));
         for (int ix = 0; ix < nx; ++ix) {
             QColor color;
-            const CellKind kind = classify(chart, layout, o, haveCells, ix, iy, color);
-            line[flipX ? nx - 1 - ix : ix] = kind == CellKind::Colored || kind == CellKind::Preview ? color.rgb()
-                                             : kind == CellKind::Failed                              ? failed
-                                                                                                     : uncomputed;
+            const CellKind kind = classify(chart, s, o, haveCells, ix, iy, color);
+            line[c.flipX ? nx - 1 - ix : ix] = kind == CellKind::Colored || kind == CellKind::Preview ? color.rgb()
+                                               : kind == CellKind::Failed                              ? failed
+                                                                                                       : uncomputed;
             if (kind == CellKind::Colored) continue;
             if (!c.grey.empty() && c.grey.back().iy == iy && c.grey.back().ix1 == ix &&
                 c.grey.back().kind == static_cast<int>(kind))
@@ -439,8 +443,108 @@ const StabilityChartRenderer::CellCache& StabilityChartRenderer::cellCache(
                 c.grey.push_back({iy, ix, ix + 1, static_cast<int>(kind)});
         }
     }
-    m_cacheValid = true;
     return c;
+}
+
+void StabilityChartRenderer::adoptCellImage(const StabilityChart& chart,
+                                            std::shared_ptr<const ChartCellImage> image) const {
+    if (!image || image->cellCount != chart.cells.size() || image->nx != chart.x.count ||
+        image->ny != chart.y.count || image->flipX != (axisSpacing(chart.x) < 0.0) ||
+        image->flipY != (axisSpacing(chart.y) > 0.0))
+        return;
+    m_cells = std::move(image);
+    m_cellsData = chart.cells.data();
+}
+
+const ChartCellImage& StabilityChartRenderer::cellCache(const ChartLayout& layout, const StabilityChart& chart,
+                                                        const ChartRenderOptions& o) const {
+    const ChartColorScale& s = layout.colorScale;
+    const ChartCellImage* c = m_cells.get();
+    if (c != nullptr && m_cellsData == chart.cells.data() && c->cellCount == chart.cells.size() &&
+        c->nx == chart.x.count && c->ny == chart.y.count && c->flipX == (axisSpacing(chart.x) < 0.0) &&
+        c->flipY == (axisSpacing(chart.y) > 0.0) && c->quantity == o.quantity &&
+        c->previewFill == o.previewFill && c->s0 == s.linearScale() && c->lowest == s.lowest() &&
+        c->highest == s.highest())
+        return *c;
+    ++m_builds;
+    m_cells = std::make_shared<const ChartCellImage>(buildCellImage(chart, o.quantity, o.previewFill));
+    m_cellsData = chart.cells.data();
+    return *m_cells;
+}
+
+ChartLineLayer StabilityChartRenderer::buildLineLayer(const ChartLayout& layout, const StabilityChart& chart,
+                                                      const ChartRenderOptions& options, qreal devicePixelRatio) {
+    ChartLineLayer l;
+    l.chart = &chart;
+    l.boundaryCount = chart.boundaries.size();
+    l.plot = layout.plot;
+    l.range = layout.range;
+    l.px = layout.px;
+    l.devicePixelRatio = devicePixelRatio > 0 ? devicePixelRatio : 1.0;
+    l.drawBoundaries = options.drawBoundaries;
+    l.overlays = options.overlays;
+    const QSize size(static_cast<int>(std::ceil(layout.plot.width() * l.devicePixelRatio)),
+                     static_cast<int>(std::ceil(layout.plot.height() * l.devicePixelRatio)));
+    if (size.isEmpty()) return l;
+    l.image = QImage(size, QImage::Format_ARGB32_Premultiplied);
+    l.image.setDevicePixelRatio(l.devicePixelRatio);
+    l.image.fill(Qt::transparent);
+    QPainter p(&l.image);
+    p.translate(-layout.plot.topLeft());  // the plot is pixel-aligned: an integer shift
+    paintCurves(p, layout, chart, options, true);
+    return l;
+}
+
+bool StabilityChartRenderer::lineLayerFits(const ChartLineLayer& layer, const ChartLayout& layout,
+                                           const StabilityChart& chart, const ChartRenderOptions& options,
+                                           qreal devicePixelRatio) {
+    return layer.chart == &chart && layer.boundaryCount == chart.boundaries.size() && layer.plot == layout.plot &&
+           layer.range == layout.range && layer.px == layout.px && layer.devicePixelRatio == devicePixelRatio &&
+           layer.drawBoundaries == options.drawBoundaries && sameOverlays(layer.overlays, options.overlays);
+}
+
+void StabilityChartRenderer::adoptLineLayer(std::shared_ptr<const ChartLineLayer> layer) const {
+    m_lines = std::move(layer);
+}
+
+void StabilityChartRenderer::paintLines(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
+                                        const ChartRenderOptions& o) const {
+    const qreal dpr = p.device() != nullptr ? p.device()->devicePixelRatioF() : 1.0;
+    const ChartLineLayer* l = m_lines.get();
+    if (l != nullptr && !l->image.isNull() && p.worldTransform().type() == QTransform::TxNone) {
+        if (lineLayerFits(*l, layout, chart, o, dpr)) {
+            ++m_layerBlits;
+            p.drawImage(layout.plot.topLeft(), l->image);
+            return;
+        }
+        // The same lines for another range or plot (a zoom step, pan or resize): the layer
+        // scaled to where its range lies now, when that is within a factor 2 (thicker or thinner
+        // lines, none where the old range did not reach); the view replaces it with the exact
+        // layer a moment later.
+        ChartLineLayer same = *l;
+        same.plot = layout.plot;
+        same.range = layout.range;
+        if (l->range.isValid() && l->plot.width() > 0 && l->plot.height() > 0 &&
+            lineLayerFits(same, layout, chart, o, dpr)) {
+            const QRectF full(layout.toPixel(l->range.xMin, l->range.yMax), layout.toPixel(l->range.xMax, l->range.yMin));
+            const double fx = full.width() / l->plot.width(), fy = full.height() / l->plot.height();
+            if (fx >= 0.5 && fx <= 2.0 && fy >= 0.5 && fy <= 2.0) {
+                ++m_approximateLines;
+                const QRectF visible = full.intersected(layout.plot);
+                if (visible.isEmpty()) return;
+                const double sx = l->image.width() / full.width(), sy = l->image.height() / full.height();
+                const QRectF source((visible.left() - full.left()) * sx, (visible.top() - full.top()) * sy,
+                                    visible.width() * sx, visible.height() * sy);
+                p.save();
+                p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+                p.drawImage(visible, l->image, source);
+                p.restore();
+                return;
+            }
+        }
+    }
+    ++m_directLines;
+    paintCurves(p, layout, chart, o, true);
 }
 
 void StabilityChartRenderer::paintCellsImage(QPainter& p, const ChartLayout& layout,
@@ -451,7 +555,7 @@ void StabilityChartRenderer::paintCellsImage(QPainter& p, const ChartLayout& lay
     const std::vector<double> ex = cellEdges(chart.x, &ChartLayout::toPixelX, layout);
     const std::vector<double> ey = cellEdges(chart.y, &ChartLayout::toPixelY, layout);
     const auto unx = static_cast<std::size_t>(nx), uny = static_cast<std::size_t>(ny);
-    const CellCache& cache = cellCache(layout, chart, o, ex[unx] < ex[0], ey[uny] < ey[0]);
+    const ChartCellImage& cache = cellCache(layout, chart, o);
     p.save();
     p.setClipRect(layout.plot);
     p.setRenderHint(QPainter::Antialiasing, false);
@@ -467,7 +571,7 @@ void StabilityChartRenderer::paintCellsImage(QPainter& p, const ChartLayout& lay
         p.drawImage(visible, cache.image, source);
     }
     p.setRenderHint(QPainter::Antialiasing, true);
-    for (const GreyRun& run : cache.grey) {
+    for (const ChartCellImage::GreyRun& run : cache.grey) {
         const auto iy = static_cast<std::size_t>(run.iy);
         const auto ix0 = static_cast<std::size_t>(run.ix0), ix1 = static_cast<std::size_t>(run.ix1);
         const QRectF r = QRectF(QPointF(ex[ix0], ey[iy]), QPointF(ex[ix1], ey[iy + 1])).normalized().intersected(layout.plot);
@@ -508,7 +612,10 @@ void StabilityChartRenderer::paint(QPainter& painter, const ChartLayout& chartLa
         paintCellsImage(painter, chartLayout, chart, options);
     else
         paintCellsVector(painter, chartLayout, chart, options);
-    paintCurves(painter, chartLayout, chart, options, raster);
+    if (raster)
+        paintLines(painter, chartLayout, chart, options);
+    else
+        paintCurves(painter, chartLayout, chart, options, false);
     paintAxes(painter, chartLayout);
     paintColorBar(painter, chartLayout);
     paintOverlayLabels(painter, chartLayout);

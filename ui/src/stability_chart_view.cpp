@@ -1,9 +1,11 @@
 #include "strutt/ui/stability_chart_view.h"
 
 #include <QApplication>
+#include <QFutureWatcher>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
+#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -53,26 +55,37 @@ StabilityChartView::StabilityChartView(QWidget* parent)
     setAttribute(Qt::WA_OpaquePaintEvent);
     setFocusPolicy(Qt::WheelFocus);
     setCursor(Qt::CrossCursor);
+    m_pool.setMaxThreadCount(1);
+    m_prepareTimer.setSingleShot(true);
+    m_prepareTimer.setInterval(0);
+    connect(&m_prepareTimer, &QTimer::timeout, this, &StabilityChartView::prepareLineLayer);
+    m_holdTimer.setSingleShot(true);
+    m_holdTimer.setInterval(kHoldMs);
+    connect(&m_holdTimer, &QTimer::timeout, this, &StabilityChartView::release);
 }
+
+StabilityChartView::~StabilityChartView() { m_pool.waitForDone(); }
 
 void StabilityChartView::setChart(strutt::StabilityChart chart) {
     setChart(std::make_shared<const StabilityChart>(std::move(chart)));
 }
 
-void StabilityChartView::setChart(std::shared_ptr<const strutt::StabilityChart> chart) {
+void StabilityChartView::setChart(std::shared_ptr<const strutt::StabilityChart> chart,
+                                  std::shared_ptr<const ChartCellImage> cellImage) {
     if (!chart) chart = std::make_shared<const StabilityChart>();
     const bool keepRange = sameAxes(*chart, *m_chart);
     m_chart = std::move(chart);
     m_renderer.invalidateCache();  // a new chart may reuse the old one's cell storage
+    if (cellImage) m_renderer.adoptCellImage(*m_chart, std::move(cellImage));
     if (!keepRange) m_options.viewRange = {};
     m_options.viewRange = clamped(m_options.viewRange);
-    invalidateLayout();
+    contentChanged();
 }
 
 void StabilityChartView::setOptions(const ChartRenderOptions& options) {
     m_options = options;
     m_options.viewRange = clamped(m_options.viewRange);
-    invalidateLayout();
+    contentChanged();
 }
 
 void StabilityChartView::setViewRange(const ChartViewRange& range) { applyViewRange(clamped(range)); }
@@ -108,17 +121,80 @@ void StabilityChartView::applyViewRange(const ChartViewRange& range) {
 
 void StabilityChartView::invalidateLayout() {
     m_layout.reset();
+    ++m_pictureGeneration;
     update();
+}
+
+void StabilityChartView::contentChanged() {
+    m_layout.reset();
+    ++m_pictureGeneration;
+    if (!m_holding) m_holdTimer.start();
+    m_holding = true;
+    m_prepareTimer.start();
+}
+
+void StabilityChartView::release() {
+    m_holdTimer.stop();
+    if (!m_holding) return;
+    m_holding = false;
+    update();
+}
+
+void StabilityChartView::prepareLineLayer() {
+    if (width() <= 0 || height() <= 0) {
+        release();  // nothing to prepare for
+        return;
+    }
+    const ChartLayout& layout = chartLayout();
+    const qreal dpr = devicePixelRatioF();
+    const auto& have = m_renderer.lineLayer();
+    if (have && StabilityChartRenderer::lineLayerFits(*have, layout, *m_chart, m_options, dpr)) {
+        release();
+        return;
+    }
+    if (m_layerJob) return;  // restarted for the current picture when the running one returns
+    m_layerJob = true;
+    // By value: the job shares the chart, so its address (the layer's key) stays taken.
+    auto job = [chart = m_chart, layout, options = m_options, dpr] {
+        return std::make_pair(chart, std::make_shared<const ChartLineLayer>(
+                                         StabilityChartRenderer::buildLineLayer(layout, *chart, options, dpr)));
+    };
+    using Result = std::pair<std::shared_ptr<const StabilityChart>, std::shared_ptr<const ChartLineLayer>>;
+    auto* watcher = new QFutureWatcher<Result>(this);
+    connect(watcher, &QFutureWatcher<Result>::finished, this, [this, watcher, generation = m_pictureGeneration] {
+        const Result result = watcher->future().result();
+        watcher->deleteLater();
+        m_layerJob = false;
+        const bool fits = StabilityChartRenderer::lineLayerFits(*result.second, chartLayout(), *m_chart, m_options,
+                                                                devicePixelRatioF());
+        if (fits) {
+            m_renderer.adoptLineLayer(result.second);
+            if (m_approximate) update();  // the exact lines instead of the scaled ones
+            m_approximate = false;
+            release();
+        } else if (generation != m_pictureGeneration) {
+            m_prepareTimer.start();  // stale (the picture changed meanwhile): again for the current one
+        } else {
+            release();  // cannot fit (a degenerate layout): painted with stroked lines
+        }
+    });
+    watcher->setFuture(QtConcurrent::run(&m_pool, std::move(job)));
 }
 
 void StabilityChartView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
+    const int direct = m_renderer.directLinePaints(), approximate = m_renderer.approximateLinePaints();
     m_renderer.paint(painter, chartLayout(), *m_chart, m_options);
+    // A zoom, pan or resize stroked the lines or scaled the old layer: the exact layer in the
+    // background (for the next repaints, or to replace the scaled lines at once).
+    m_approximate = m_renderer.approximateLinePaints() != approximate;
+    if ((m_approximate || m_renderer.directLinePaints() != direct) && !m_holding) m_prepareTimer.start();
 }
 
 void StabilityChartView::resizeEvent(QResizeEvent* event) {
     QWidget::resizeEvent(event);
     m_layout.reset();
+    ++m_pictureGeneration;
 }
 
 void StabilityChartView::mousePressEvent(QMouseEvent* event) {

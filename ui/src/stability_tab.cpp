@@ -107,7 +107,9 @@ void StabilityTab::showChart(const strutt::StabilityChart& chart, const strutt::
 }
 
 void StabilityTab::showChart(std::shared_ptr<const strutt::StabilityChart> chart,
-                             const strutt::Scene& scene, bool preview) {
+                             const strutt::Scene& scene, bool preview,
+                             std::shared_ptr<const ChartCellImage> cellImage) {
+    m_cellImage = chart ? std::move(cellImage) : nullptr;
     m_chart = chart ? std::move(chart) : std::make_shared<const StabilityChart>();
     m_scene = scene;
     m_preview = preview;
@@ -144,12 +146,14 @@ void StabilityTab::display() {
     const ChartViewRange range = m_view->viewRange();
     if (!coarse && factor == 1.0) {
         const bool keepRange = sameAxes(old.x, model.x) && sameAxes(old.y, model.y);
-        if (m_view->sharedChart() != m_chart) m_view->setChart(m_chart);
+        if (m_view->sharedChart() != m_chart) m_view->setChart(m_chart, m_cellImage);
         if (keepRange) options.viewRange = range;
     } else {
         StabilityChart shown = coarse ? scaledX(std::move(coarse->first), factor) : scaledX(model, factor);
         const bool keepRange = sameAxes(old.x, shown.x) && sameAxes(old.y, shown.y);
-        m_view->setChart(std::move(shown));
+        // Scaling x keeps the cells (and their image); the coarse sub-grid has its own.
+        m_view->setChart(std::make_shared<const StabilityChart>(std::move(shown)),
+                         coarse ? nullptr : m_cellImage);
         if (keepRange) options.viewRange = range;
     }
     m_view->setOptions(options);

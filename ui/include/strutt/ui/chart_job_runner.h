@@ -11,10 +11,20 @@
 
 #include "strutt/chart.h"
 #include "strutt/scene.h"
+#include "strutt/ui/stability_chart_renderer.h"
 
 namespace strutt::ui {
 
 class QtConcurrentExecutor;
+
+/// A finished chart with its heat-map image, both made on the worker thread: showing it costs
+/// the GUI thread no colour mapping (StabilityChartView::setChart adopts the image).
+struct ChartResult {
+    std::shared_ptr<const strutt::StabilityChart> chart;
+    /// StabilityChartRenderer::buildCellImage(*chart, sigma, no preview fill): the colouring of
+    /// a finished chart on the Stability tab.
+    std::shared_ptr<const ChartCellImage> cellImage;
+};
 
 /// One stability chart job at a time: start() snapshots the scene and spec by value, requests
 /// the previous run to stop and runs the new one on QThreadPool::globalInstance() (cells on a
@@ -50,6 +60,9 @@ signals:
     /// of the two forms, not both.
     void partialReadyShared(std::shared_ptr<const strutt::StabilityChart> chart);
     void finishedShared(std::shared_ptr<const strutt::StabilityChart> chart);
+    /// The finished chart again (emitted right after finishedShared, same chart) with its cell
+    /// image built on the worker.
+    void finishedResult(const strutt::ui::ChartResult& result);
     /// Fraction done of the current run, in [0, 1].
     void progress(double fraction);
     void failed(const QString& message);
@@ -57,6 +70,7 @@ signals:
 private:
     struct Outcome {
         std::shared_ptr<const strutt::StabilityChart> chart;  ///< made on the worker thread
+        std::shared_ptr<const ChartCellImage> cellImage;      ///< likewise
         QString error;  ///< non-empty: the run threw
     };
 
@@ -78,3 +92,4 @@ private:
 
 Q_DECLARE_METATYPE(strutt::StabilityChart)
 Q_DECLARE_METATYPE(std::shared_ptr<const strutt::StabilityChart>)
+Q_DECLARE_METATYPE(strutt::ui::ChartResult)

@@ -27,6 +27,7 @@ namespace strutt::ui {
 class AutosaveSlot;
 class ChartAxisPanel;
 class ChartJobRunner;
+struct ChartResult;
 class ExportableView;
 class SceneEditor;
 class StabilityChartView;
@@ -150,7 +151,7 @@ private:
     void runChart();
     void onSceneEdited(const strutt::Scene& scene);
     void onPartial(std::shared_ptr<const strutt::StabilityChart> chart);
-    void onFinished(std::shared_ptr<const strutt::StabilityChart> shared);
+    void onFinished(const strutt::ui::ChartResult& result);
     void onFailed(const QString& message);
     void onProgress(double fraction);
     void onCellHovered(double x, double y, const strutt::ChartCell& cell);

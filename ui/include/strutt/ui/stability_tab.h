@@ -10,6 +10,7 @@
 #include "strutt/ui/chart_render_options.h"
 #include "strutt/ui/chart_axis_panel.h"
 #include "strutt/ui/exportable_view.h"
+#include "strutt/ui/stability_chart_renderer.h"
 
 namespace strutt::ui {
 
@@ -33,8 +34,9 @@ public:
     void showChart(const strutt::StabilityChart& chart, const strutt::Scene& scene, bool preview);
     /// The same, sharing the chart (ChartJobRunner::finishedShared): no copy of the cells when the
     /// chart is shown in core units.
+    /// cellImage: its heat map made on the worker (ChartResult), so the view does not build it.
     void showChart(std::shared_ptr<const strutt::StabilityChart> chart, const strutt::Scene& scene,
-                   bool preview);
+                   bool preview, std::shared_ptr<const ChartCellImage> cellImage = {});
     /// Curves drawn over the chart (multiple-scales tongue edges), x in core units (Hz when fm).
     void setOverlays(QVector<ChartOverlayCurve> overlays);
     [[nodiscard]] const QVector<ChartOverlayCurve>& overlays() const { return m_overlays; }
@@ -62,6 +64,7 @@ private:
     StabilityChartView* m_view = nullptr;
     /// The core chart (never null); the view shares it when it shows it unchanged.
     std::shared_ptr<const strutt::StabilityChart> m_chart;
+    std::shared_ptr<const ChartCellImage> m_cellImage;  ///< of m_chart, or null
     strutt::Scene m_scene;
     bool m_preview = false;
     bool m_hasChart = false;
