@@ -444,6 +444,7 @@ Scene stabilityInputs(const Scene& scene) {
     out.name = defaults.name;
     out.description = defaults.description;
     out.load = defaults.load;
+    out.mesh.surfaceDeviation = defaults.mesh.surfaceDeviation;
     out.effects.contactLoss = defaults.effects.contactLoss;
     return out;
 }

@@ -196,6 +196,13 @@ MeshGeometry meshGeometry(const Scene& scene) {
     return g;
 }
 
+int trackedPairCount(const MeshParams& mesh) {
+    if (mesh.table) return static_cast<int>(mesh.table->stiffness.size());
+    const double c = mesh.contactRatio;
+    if (!(c >= 1.0 && c < 3.0 && mesh.gamma >= 0.0 && mesh.gamma < 1.0)) return 0;
+    return trackedPairs(mesh.gamma, isInteger(c) ? std::round(c) : c);
+}
+
 MeshWaveform buildMeshWaveform(const Scene& scene) {
     const MeshGeometry g = meshGeometry(scene);
     const double beta = scene.effects.frictionBending ? scene.friction.beta : 0.0;

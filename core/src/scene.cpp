@@ -1,6 +1,7 @@
 #include "strutt/scene.h"
 
 #include "scene_io_detail.h"
+#include "strutt/mesh.h"
 
 #include <charconv>
 #include <cmath>
@@ -157,6 +158,24 @@ void checkTable(Checker& checker, const StiffnessTable& table) {
         checker.add(stiffnessPath, stiffnessPath + (problem->front() == '[' ? "" : " ") + *problem);
 }
 
+/// g_i of Eq. (13): finite, and no more entries than tooth pairs the mesh tracks.
+void checkSurfaceDeviation(Checker& checker, const MeshParams& mesh) {
+    const std::string path = "mesh.surface_deviation";
+    const auto& g = mesh.surfaceDeviation;
+    for (std::size_t i = 0; i < g.size(); ++i) checker.finite(sceneio::indexPath(path, i), g[i]);
+    // tracked == 0: c, gamma or the table is invalid, and reported under its own path.
+    const int tracked = trackedPairCount(mesh);
+    if (tracked == 0 || g.size() <= static_cast<std::size_t>(tracked)) return;
+    const std::string pairs = std::to_string(tracked) + " tooth pairs";
+    const std::string waveform = mesh.table
+                                     ? "the stiffness table tracks " + pairs + " (its pair columns)"
+                                     : "the waveform tracks " + pairs +
+                                           " for c = " + formatNumber(mesh.contactRatio) +
+                                           ", gamma = " + formatNumber(mesh.gamma);
+    checker.add(path, path + " has " + std::to_string(g.size()) + " entries; " + waveform +
+                          ": allowed at most " + std::to_string(tracked) + " entries");
+}
+
 }  // namespace
 
 std::vector<FieldError> validate(const Scene& scene) {
@@ -181,6 +200,7 @@ std::vector<FieldError> validate(const Scene& scene) {
     checker.check("mesh.alpha", scene.mesh.alpha, inclusive(0.0), inclusive(1.0));
     checker.check("mesh.gamma", scene.mesh.gamma, inclusive(0.0), exclusive(1.0));
     if (scene.mesh.table) checkTable(checker, *scene.mesh.table);
+    checkSurfaceDeviation(checker, scene.mesh);
     checker.check("friction.mu", scene.friction.mu, inclusive(0.0), inclusive(1.0));
     checker.check("friction.beta", scene.friction.beta, inclusive(0.0), exclusive(1.0));
     checker.check("damping.zeta", scene.damping.zeta, inclusive(0.0), exclusive(1.0));

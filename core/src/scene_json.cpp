@@ -205,8 +205,9 @@ Scene sceneFromJson(const Json& doc) {
     readGear(top, "gear", scene.gear);
     top.read("pressure_angle_deg", scene.pressureAngleDeg);
 
-    if (const auto mesh = top.section("mesh", {"k_mean", "epsilon", "contact_ratio", "alpha",
-                                               "gamma", "bending_form", "stiffness_table"})) {
+    if (const auto mesh =
+            top.section("mesh", {"k_mean", "epsilon", "contact_ratio", "alpha", "gamma",
+                                 "bending_form", "stiffness_table", "surface_deviation"})) {
         mesh->read("k_mean", scene.mesh.kMean);
         mesh->read("epsilon", scene.mesh.epsilon);
         mesh->read("contact_ratio", scene.mesh.contactRatio);
@@ -217,6 +218,9 @@ Scene sceneFromJson(const Json& doc) {
         if (table && !table->is_null())
             scene.mesh.table =
                 readTable(Section(*table, mesh->path("stiffness_table"), {"phase", "stiffness"}));
+        if (const Json* deviation = mesh->find("surface_deviation"))
+            scene.mesh.surfaceDeviation =
+                readNumberArray(*deviation, mesh->path("surface_deviation"));
     }
     if (const auto friction = top.section("friction", {"mu", "beta", "moment_sign"})) {
         friction->read("mu", scene.friction.mu);
@@ -314,6 +318,14 @@ Json sceneToJson(const Scene& scene, bool full) {
         mesh["gamma"] = numberJson(scene.mesh.gamma, "mesh.gamma");
         mesh["bending_form"] = enumName(scene.mesh.bendingForm, kBendingNames);
         if (scene.mesh.table) mesh["stiffness_table"] = tableJson(*scene.mesh.table);
+        // Omitted when empty (all g_i = 0), so files without deviations stay as they were.
+        if (!scene.mesh.surfaceDeviation.empty()) {
+            Json deviation = Json::array();
+            for (std::size_t i = 0; i < scene.mesh.surfaceDeviation.size(); ++i)
+                deviation.push_back(numberJson(scene.mesh.surfaceDeviation[i],
+                                               indexPath("mesh.surface_deviation", i)));
+            mesh["surface_deviation"] = std::move(deviation);
+        }
         j["mesh"] = std::move(mesh);
         Json friction = Json::object();
         friction["mu"] = numberJson(scene.friction.mu, "friction.mu");

@@ -130,9 +130,14 @@ Json parseJson(const std::string& text) {
         });
     } catch (const Json::parse_error& e) {
         std::string detail = withoutExceptionPrefix(e.what());
-        if (isNonFiniteLiteral(text, e.byte > 0 ? e.byte - 1 : 0))
-            detail += " (NaN and infinity are not valid JSON numbers)";
-        throw SceneError("", "malformed JSON at byte " + std::to_string(e.byte) + ": " + detail);
+        std::string path;
+        if (isNonFiniteLiteral(text, e.byte > 0 ? e.byte - 1 : 0)) {
+            // The literal stands where a value was expected, so the tracker names its field.
+            path = tracker.path();
+            detail += " (" + (path.empty() ? "" : path + ": ") +
+                      "NaN and infinity are not valid JSON numbers)";
+        }
+        throw SceneError(path, "malformed JSON at byte " + std::to_string(e.byte) + ": " + detail);
     } catch (const Json::out_of_range& e) {
         // out_of_range.406: a number literal beyond the range of a double.
         const std::string path = tracker.path();

@@ -176,6 +176,33 @@ TEST(CliShow, OverridesAreAppliedAndSurviveTheRoundTrip) {
     EXPECT_EQ(again.out, shown.out);
 }
 
+TEST(CliShow, SurfaceDeviationOverridesAreAppliedAndSurviveTheRoundTrip) {
+    const std::vector<std::string> args = {"show",
+                                           "--preset",
+                                           "liu-parker-table1",
+                                           "--set",
+                                           "mesh.surface_deviation=[1e-6]",
+                                           "--set",
+                                           "mesh.surface_deviation.2=5e-6"};
+    const CliResult shown = runCli(args);
+    ASSERT_EQ(shown.exitCode, 0) << describe(args, shown);
+    const json j = json::parse(shown.out);
+    EXPECT_EQ(j.at("mesh").at("surface_deviation").get<std::vector<double>>(),
+              (std::vector<double>{1e-6, 5e-6}));
+    TempDir dir;
+    const auto file = dir.path() / "deviations.json";
+    writeFile(file, shown.out);
+    const CliResult again = runCli({"show", "--scene", file.string()});
+    ASSERT_EQ(again.exitCode, 0) << again.err;
+    EXPECT_EQ(again.out, shown.out);
+    // Cleared: the key is gone and the preset shows as it always did.
+    const CliResult cleared =
+        runCli({"show", "--scene", file.string(), "--set", "mesh.surface_deviation="});
+    ASSERT_EQ(cleared.exitCode, 0) << cleared.err;
+    EXPECT_EQ(cleared.out, runCli({"show", "--preset", "liu-parker-table1"}).out);
+    EXPECT_EQ(cleared.out.find("surface_deviation"), std::string::npos);
+}
+
 // ---------------------------------------------------------------------------------------
 // modes
 
@@ -435,6 +462,18 @@ const std::vector<BadInput> kBadInputs = {
     {"SetFractionForInteger",
      {"show", "--preset", kSec5, "--set", "pinion.teeth=1.5"},
      {{"pinion.teeth"}, {"integer"}}},
+    {"SetSurfaceDeviationNotAnArray",
+     {"show", "--preset", kSec5, "--set", "mesh.surface_deviation=5e-6"},
+     {{"mesh.surface_deviation"}, {"array of numbers"}}},
+    {"SetSurfaceDeviationEntryNotANumber",
+     {"show", "--preset", kSec5, "--set", "mesh.surface_deviation=[0,\"x\"]"},
+     {{"mesh.surface_deviation[1]"}, {"must be a number"}}},
+    {"SetSurfaceDeviationPairOutOfRange",
+     {"show", "--preset", kSec5, "--set", "mesh.surface_deviation.5=1e-6"},
+     {{"mesh.surface_deviation.5"}, {"1 <= N <= 4"}}},
+    {"SetSurfaceDeviationMoreThanTrackedPairs",
+     {"show", "--preset", kSec5, "--set", "mesh.surface_deviation=[0,0,1e-6]"},
+     {{"mesh.surface_deviation has 3 entries"}, {"tracks 2 tooth pairs"}}},
     {"SetWithoutEquals",
      {"show", "--preset", kSec5, "--set", "friction.mu"},
      {{"--set"}, {"friction.mu"}, {"="}}},

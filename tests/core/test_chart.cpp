@@ -38,7 +38,8 @@ void expectIdentical(const StabilityChart& a, const StabilityChart& b) {
 }
 
 // The fields stabilityInputs() resets are never read by the Floquet analysis: the chart of the
-// Table 1 pair (contact loss on, T1 = 100 N m, B = 0.1 mm) is bit-identical without them.
+// Table 1 pair (contact loss on, T1 = 100 N m, B = 0.1 mm) is bit-identical without them (and
+// with surface deviations g_i).
 TEST(Chart, FieldsOutsideStabilityInputsDoNotChangeTheChart) {
     const Scene a = presetScene("liu-parker-table1");
     Scene b = a;
@@ -46,6 +47,7 @@ TEST(Chart, FieldsOutsideStabilityInputsDoNotChangeTheChart) {
     b.description = "other";
     b.load.torque = 0.0;
     b.load.backlash = 0.5;
+    b.mesh.surfaceDeviation = {0.0, 5e-6};
     b.effects.contactLoss = false;
     EXPECT_EQ(stabilityInputs(a), stabilityInputs(b));
     Scene c = a;

@@ -327,6 +327,88 @@ TEST(SceneIo, NonFiniteNumbersAreNeverWritten) {
     scene.mesh.table->stiffness[1][2] = kInf;
     error = catchSceneError([&] { (void)sceneToJsonText(scene); });
     EXPECT_EQ(error.path(), "mesh.stiffness_table.stiffness[1][2]");
+    scene = gearScene();
+    scene.mesh.surfaceDeviation = {0.0, 1e-6, -kInf};
+    error = catchSceneError([&] { (void)sceneToJsonText(scene); });
+    EXPECT_EQ(error.path(), "mesh.surface_deviation[2]");
+    EXPECT_TRUE(contains(error.what(), "mesh.surface_deviation[2] = -inf is not finite"))
+        << error.what();
+}
+
+std::string deviationScene(const std::string& value) {
+    return sceneText(R"("mesh": {"contact_ratio": 1.6, "surface_deviation": )" + value + "}");
+}
+
+TEST(SceneIo, SurfaceDeviationRoundTripsAndIsOmittedWhenEmpty) {
+    Scene scene = presetScene("liu-parker-table1");
+    const std::string plain = sceneToJsonText(scene);
+    EXPECT_FALSE(contains(plain, "surface_deviation")) << plain;  // files without g_i unchanged
+
+    scene.mesh.surfaceDeviation = {0.0, 5e-6};
+    const std::string text = sceneToJsonText(scene);
+    ASSERT_TRUE(contains(text, "\"surface_deviation\": [")) << text;
+    EXPECT_LT(text.find("\"bending_form\""), text.find("\"surface_deviation\""));
+    EXPECT_LT(text.find("\"surface_deviation\""), text.find("\"friction\""));
+    const Scene back = sceneFromJsonText(text);
+    EXPECT_EQ(back.mesh.surfaceDeviation, (std::vector<double>{0.0, 5e-6}));
+    EXPECT_TRUE(sameScene(back, scene));
+    Scene cleared = back;
+    cleared.mesh.surfaceDeviation.clear();
+    EXPECT_EQ(sceneToJsonText(cleared), plain);  // only the key itself differs
+    expectRoundTrip(scene);
+
+    // Awkward values exactly, after a stiffness table in file order.
+    scene.mesh.table = StiffnessTable{{0.0, 0.5, 1.0}, {{1, 1, 1}, {0, 1, 0}, {0.5, 0, 0.5}}};
+    scene.mesh.surfaceDeviation = {-1.0 / 3.0, std::numeric_limits<double>::denorm_min(), 2.5e-6};
+    const std::string tableText = sceneToJsonText(scene);
+    EXPECT_LT(tableText.find("\"stiffness_table\""), tableText.find("\"surface_deviation\""));
+    EXPECT_EQ(sceneFromJsonText(tableText).mesh.surfaceDeviation, scene.mesh.surfaceDeviation);
+    expectRoundTrip(scene);
+
+    // An explicit empty array is the same as none and is not written back.
+    const Scene empty = sceneFromJsonText(deviationScene("[]"));
+    EXPECT_TRUE(empty.mesh.surfaceDeviation.empty());
+    EXPECT_FALSE(contains(sceneToJsonText(empty), "surface_deviation"));
+    EXPECT_EQ(sceneFromJsonText(deviationScene("[0, -2e-6]")).mesh.surfaceDeviation,
+              (std::vector<double>{0.0, -2e-6}));
+    // The golden file with a stiffness table has no deviations and stays as it was.
+    EXPECT_TRUE(loadScene(kDataDir / "scene_with_table.json").mesh.surfaceDeviation.empty());
+}
+
+TEST(SceneIo, BadSurfaceDeviationNamesTheEntry) {
+    struct DeviationCase {
+        std::string value;
+        std::string path;
+        std::string mentions;
+    };
+    const std::string field = "mesh.surface_deviation";
+    const std::vector<DeviationCase> cases = {
+        {"5e-6", field, "mesh.surface_deviation must be an array of numbers, got a number"},
+        {R"("0, 5e-6")", field, "must be an array of numbers, got a string"},
+        {R"({"1": 5e-6})", field, "must be an array of numbers, got an object"},
+        {"null", field, "must be an array of numbers"},
+        {R"([0, "5e-6"])", field + "[1]", "mesh.surface_deviation[1] must be a number"},
+        {"[0, null]", field + "[1]", "mesh.surface_deviation[1] must be a number"},
+        {"[0, 0, true]", field + "[2]", "mesh.surface_deviation[2] must be a number"},
+        {"[[0]]", field + "[0]", "mesh.surface_deviation[0] must be a number"},
+        {"[0, NaN]", field + "[1]", "NaN and infinity are not valid JSON numbers"},
+        {"[0, nan]", field + "[1]", "NaN and infinity are not valid JSON numbers"},
+        {"[0, 0, -Infinity]", field + "[2]", "NaN and infinity are not valid JSON numbers"},
+        {"[Infinity]", field + "[0]", "NaN and infinity are not valid JSON numbers"},
+        {"[0, 1e999]", field + "[1]", "beyond the range of a double"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.value);
+        const auto error = catchSceneError([&] { (void)sceneFromJsonText(deviationScene(c.value)); });
+        EXPECT_EQ(error.path(), c.path) << error.what();
+        EXPECT_TRUE(contains(error.what(), c.path)) << error.what();
+        EXPECT_TRUE(contains(error.what(), c.mentions)) << error.what();
+    }
+    const auto error = catchSceneError(
+        [] { (void)sceneFromJsonText(sceneText(R"("mesh": {"surface_deviations": [0]})")); });
+    EXPECT_EQ(error.path(), "mesh.surface_deviations");
+    EXPECT_TRUE(contains(error.what(), "mesh.stiffness_table, mesh.surface_deviation"))
+        << error.what();
 }
 
 std::string tableScene(const std::string& phase, const std::string& stiffness) {
@@ -339,8 +421,10 @@ TEST(SceneIo, NaNInAJsonTableIsRejected) {
         SCOPED_TRACE(value);
         const auto error = catchSceneError(
             [&] { (void)sceneFromJsonText(tableScene("[0, 1]", "[[1, " + value + "], [0, 0]]")); });
-        EXPECT_EQ(error.path(), "");
-        EXPECT_TRUE(contains(error.what(), "NaN and infinity are not valid JSON numbers"))
+        // The literal sits where a value was expected, so the message names that entry.
+        EXPECT_EQ(error.path(), "mesh.stiffness_table.stiffness[0][1]");
+        EXPECT_TRUE(contains(error.what(), "mesh.stiffness_table.stiffness[0][1]: NaN and "
+                                           "infinity are not valid JSON numbers"))
             << error.what();
     }
     const auto error = catchSceneError(

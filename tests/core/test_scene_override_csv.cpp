@@ -153,6 +153,94 @@ TEST(SceneOverride, SetsAndRemovesAStiffnessTable) {
     EXPECT_TRUE(sameScene(scene, gearScene()));
 }
 
+TEST(SceneOverride, SetsAndClearsSurfaceDeviations) {
+    Scene scene = gearScene();  // c = 1.5, gamma = 0.28: 2 tooth pairs
+    applyOverride(scene, "mesh.surface_deviation", "[0, 5e-6]");
+    EXPECT_EQ(scene.mesh.surfaceDeviation, (std::vector<double>{0.0, 5e-6}));
+    applyOverride(scene, "mesh.surface_deviation", "[-1e-6]");
+    EXPECT_EQ(scene.mesh.surfaceDeviation, (std::vector<double>{-1e-6}));
+    applyOverride(scene, "mesh.surface_deviation", "");  // empty: all g_i = 0
+    EXPECT_TRUE(scene.mesh.surfaceDeviation.empty());
+    EXPECT_TRUE(sameScene(scene, gearScene()));
+    applyOverride(scene, "mesh.surface_deviation", "[1e-6]");
+    applyOverride(scene, "mesh.surface_deviation", " [ ] ");
+    EXPECT_TRUE(sameScene(scene, gearScene()));
+
+    // By 1-based pair number, growing the array with zeros.
+    applyOverride(scene, "mesh.surface_deviation.2", "5e-6");
+    EXPECT_EQ(scene.mesh.surfaceDeviation, (std::vector<double>{0.0, 5e-6}));
+    applyOverride(scene, "mesh.surface_deviation.1", "-2.5e-6");
+    EXPECT_EQ(scene.mesh.surfaceDeviation, (std::vector<double>{-2.5e-6, 5e-6}));
+    applyOverride(scene, "mesh.surface_deviation.2", "0");
+    EXPECT_EQ(scene.mesh.surfaceDeviation, (std::vector<double>{-2.5e-6, 0.0}));
+    EXPECT_TRUE(validate(scene).empty()) << formatErrors(validate(scene));
+    EXPECT_EQ(sceneFromJsonText(sceneToJsonText(scene)).mesh.surfaceDeviation,
+              scene.mesh.surfaceDeviation);
+
+    // Growing past the tracked pairs is an override like any other; validate() names it.
+    applyOverride(scene, "mesh.surface_deviation.4", "1e-6");
+    EXPECT_EQ(scene.mesh.surfaceDeviation, (std::vector<double>{-2.5e-6, 0.0, 0.0, 1e-6}));
+    const auto errors = validate(scene);
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].message,
+              "mesh.surface_deviation has 4 entries; the waveform tracks 2 tooth pairs for "
+              "c = 1.5, gamma = 0.28: allowed at most 2 entries");
+    applyOverride(scene, "mesh.contact_ratio", "2.5");
+    applyOverride(scene, "mesh.gamma", "0.9");
+    EXPECT_TRUE(validate(scene).empty()) << formatErrors(validate(scene));
+}
+
+TEST(SceneOverride, BadSurfaceDeviationsNameThePathAndTheValue) {
+    Scene scene = gearScene();
+    applyOverride(scene, "mesh.surface_deviation", "[1e-6]");
+    const Scene before = scene;
+    struct DeviationCase {
+        std::string path;
+        std::string value;
+        std::string errorPath;
+        std::string mentions;
+    };
+    const std::string field = "mesh.surface_deviation";
+    const std::vector<DeviationCase> cases = {
+        {field, "5e-6", field, "must be an array of numbers [g1, g2, ...] (or empty to clear), got a number"},
+        {field, "null", field, "must be an array of numbers"},
+        {field, "0,5e-6", field, "got '0,5e-6'"},
+        {field, "[0, nan]", field, "got '[0, nan]'"},
+        {field, "[0, nan]", field, "NaN and infinity are not valid JSON numbers"},
+        {field, R"([0, "x"])", field + "[1]", "mesh.surface_deviation[1] must be a number"},
+        {field, "[0, [1]]", field + "[1]", "mesh.surface_deviation[1] must be a number"},
+        {field + ".2", "abc", field + ".2", "mesh.surface_deviation.2 must be a number, got 'abc'"},
+        {field + ".2", "5,0e-6", field + ".2", "use '.' as the decimal separator"},
+        {field + ".2", "[5e-6]", field + ".2", "must be a number, got an array"},
+        {field + ".2", "1e999", field + ".2", "beyond the range of a double"},
+        {field + ".0", "1e-6", field + ".0", "allowed 1 <= N <= 4, got '0'"},
+        {field + ".5", "1e-6", field + ".5", "allowed 1 <= N <= 4, got '5'"},
+        {field + ".x", "1e-6", field + ".x", "tooth pair number"},
+        {field + ".", "1e-6", field + ".", "tooth pair number"},
+        {field + ".999999999999", "1", field + ".999999999999", "allowed 1 <= N <= 4"},
+        {field + ".1.2", "1", field + ".1.2", "unknown field"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.path + " = " + c.value);
+        const auto error = catchSceneError([&] { applyOverride(scene, c.path, c.value); });
+        EXPECT_EQ(error.path(), c.errorPath) << error.what();
+        EXPECT_TRUE(contains(error.what(), c.errorPath)) << error.what();
+        EXPECT_TRUE(contains(error.what(), c.mentions)) << error.what();
+        EXPECT_TRUE(sameScene(scene, before));  // a failed override changes nothing
+    }
+
+    // Unknown mesh keys list the field while it is absent; Hill scenes have no mesh.
+    Scene plain = gearScene();
+    auto error = catchSceneError([&] { applyOverride(plain, "mesh.surface_deviations", "[0]"); });
+    EXPECT_TRUE(contains(error.what(), "mesh.stiffness_table, mesh.surface_deviation"))
+        << error.what();
+    Scene hill = presetScene("mathieu");
+    for (const std::string path : {"mesh.surface_deviation", "mesh.surface_deviation.1"}) {
+        error = catchSceneError([&] { applyOverride(hill, path, "[0]"); });
+        EXPECT_TRUE(contains(error.what(), "for a hill scene")) << error.what();
+    }
+}
+
 TEST(SceneCsv, ReadsTwoAndThreePairTables) {
     const StiffnessTable two =
         stiffnessTableFromCsv(readBytes(kDataDir / "stiffness_two_pairs.csv"));

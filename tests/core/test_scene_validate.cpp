@@ -1,5 +1,6 @@
 // Scene validation: one message per bad field, naming the value and the allowed range.
 #include "scene_test_support.h"
+#include "strutt/mesh.h"
 
 namespace strutt {
 namespace {
@@ -276,6 +277,92 @@ TEST(SceneValidate, EachStiffnessTableProblemGivesExactlyOneError) {
         EXPECT_EQ(errors[0].path, tableCase.path);
         EXPECT_TRUE(contains(errors[0].message, tableCase.path)) << errors[0].message;
     }
+}
+
+Scene deviationScene(double c, double gamma, std::vector<double> g) {
+    Scene scene = gearScene();
+    scene.mesh.contactRatio = c;
+    scene.mesh.gamma = gamma;
+    scene.mesh.surfaceDeviation = std::move(g);
+    return scene;
+}
+
+TEST(SceneValidate, SurfaceDeviationEntriesMustBeFinite) {
+    EXPECT_TRUE(validate(deviationScene(1.6, 0.28, {-3e-6, 5e-6})).empty());
+    EXPECT_TRUE(validate(deviationScene(1.6, 0.28, {1e300, -1e300})).empty());  // no bound
+    for (const double value : {kNaN, kInf, -kInf}) {
+        SCOPED_TRACE(value);
+        const auto errors = validate(deviationScene(1.6, 0.28, {0.0, value}));
+        ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+        EXPECT_EQ(errors[0].path, "mesh.surface_deviation[1]");
+        EXPECT_TRUE(contains(errors[0].message, "mesh.surface_deviation[1] = ")) << errors[0].message;
+        EXPECT_TRUE(contains(errors[0].message, "is not finite")) << errors[0].message;
+    }
+}
+
+TEST(SceneValidate, SurfaceDeviationHasAtMostOneEntryPerTrackedPair) {
+    // Rectangular waveform: ceil(gamma + c) pairs.
+    EXPECT_TRUE(validate(deviationScene(1.6, 0.28, {0.0, 1e-6})).empty());
+    auto errors = validate(deviationScene(1.6, 0.28, {0.0, 1e-6, 2e-6}));
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].path, "mesh.surface_deviation");
+    EXPECT_EQ(errors[0].message,
+              "mesh.surface_deviation has 3 entries; the waveform tracks 2 tooth pairs for "
+              "c = 1.6, gamma = 0.28: allowed at most 2 entries");
+
+    EXPECT_TRUE(validate(deviationScene(2.5, 0.9, {1, 2, 3, 4})).empty());
+    errors = validate(deviationScene(2.5, 0.9, {1, 2, 3, 4, 5}));
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].message,
+              "mesh.surface_deviation has 5 entries; the waveform tracks 4 tooth pairs for "
+              "c = 2.5, gamma = 0.9: allowed at most 4 entries");
+    EXPECT_EQ(validate(deviationScene(2.5, 0.4, {1, 2, 3, 4})).size(), 1u);  // 3 pairs
+    EXPECT_EQ(validate(deviationScene(2.0, 0.0, {1, 2, 3})).size(), 1u);     // integer c: 2
+    EXPECT_TRUE(validate(deviationScene(2.0, 0.0, {1, 2})).empty());
+
+    // A stiffness table: its pair columns, whatever c and gamma say.
+    Scene table = deviationScene(1.6, 0.28, {0.0, 1e-6, 2e-6});
+    table.mesh.table = StiffnessTable{{0.0, 1.0}, {{1.0, 1.0}, {0.0, 0.0}, {0.5, 0.5}}};
+    EXPECT_TRUE(validate(table).empty()) << formatErrors(validate(table));
+    table.mesh.table = twoPairTable();
+    errors = validate(table);
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].path, "mesh.surface_deviation");
+    EXPECT_EQ(errors[0].message,
+              "mesh.surface_deviation has 3 entries; the stiffness table tracks 2 tooth pairs "
+              "(its pair columns): allowed at most 2 entries");
+
+    // An invalid c or gamma is reported once, under its own path.
+    errors = validate(deviationScene(3.5, 0.28, {1, 2, 3, 4, 5}));
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].path, "mesh.contact_ratio");
+    errors = validate(deviationScene(1.6, kNaN, {1, 2, 3}));
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].path, "mesh.gamma");
+
+    // Hill scenes ignore the gear fields.
+    Scene hill = presetScene("mathieu");
+    hill.mesh.surfaceDeviation = {kNaN, 1, 2, 3, 4, 5};
+    EXPECT_TRUE(validate(hill).empty());
+}
+
+TEST(SceneValidate, TrackedPairCountIsThePairCountOfTheWaveform) {
+    for (const double c : {1.0, 1.4, 1.6, 1.999, 2.0, 2.5, 2.999}) {
+        for (const double gamma : {0.0, 0.28, 0.5, 0.9}) {
+            SCOPED_TRACE("c = " + std::to_string(c) + ", gamma = " + std::to_string(gamma));
+            Scene scene = deviationScene(c, gamma, {});
+            ASSERT_TRUE(validate(scene).empty());
+            EXPECT_EQ(trackedPairCount(scene.mesh), buildMeshWaveform(scene).pairCount);
+            EXPECT_EQ(trackedPairCount(scene.mesh), static_cast<int>(std::ceil(gamma + c)));
+        }
+    }
+    Scene scene = gearScene();
+    scene.mesh.table = twoPairTable();
+    EXPECT_EQ(trackedPairCount(scene.mesh), 2);
+    EXPECT_EQ(buildMeshWaveform(scene).pairCount, 2);
+    scene.mesh.table.reset();
+    scene.mesh.contactRatio = kNaN;
+    EXPECT_EQ(trackedPairCount(scene.mesh), 0);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 # clang (scripts/run-tests):
 #   cmake -S tests/fuzz -B build/fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++
 #   cmake --build build/fuzz && build/fuzz/fuzz_scene -max_total_time=20 tests/fuzz/corpus/scene
-# Only the scene I/O sources are compiled, with ASan + UBSan + fuzzer instrumentation.
+# Only the scene I/O sources (and mesh.cpp, which validate() uses) are compiled, with ASan +
+# UBSan + fuzzer instrumentation.
 cmake_minimum_required(VERSION 3.25)
 project(StruttFuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
@@ -23,6 +24,7 @@ add_library(fuzz_scene_io STATIC
   ${root}/core/src/scene.cpp ${root}/core/src/scene_io.cpp ${root}/core/src/scene_json.cpp
   ${root}/core/src/scene_json_parse.cpp ${root}/core/src/scene_file.cpp
   ${root}/core/src/scene_override.cpp ${root}/core/src/scene_csv.cpp ${root}/core/src/number_text.cpp
+  ${root}/core/src/mesh.cpp  # trackedPairCount, for validate()'s mesh.surface_deviation count
   "${presets_cpp}")
 target_include_directories(fuzz_scene_io PUBLIC ${root}/core/include PRIVATE ${root}/core/src)
 target_link_libraries(fuzz_scene_io PUBLIC nlohmann_json::nlohmann_json)

@@ -125,9 +125,10 @@ struct RunControl {
 };
 
 /// The scene with every field the Floquet analysis never reads reset to its default: name,
-/// description, load torque and backlash, the contact-loss switch (stability is that of the
-/// linear Eq. 13 with all Gamma_i = 1). Scenes with equal projections give identical charts for
-/// the same spec, so a GUI can skip the rerun after an edit of those fields.
+/// description, load torque and backlash, the tooth surface deviations g_i, the contact-loss
+/// switch (stability is that of the linear Eq. 13 with all Gamma_i = 1, where g_i only adds a
+/// forcing term). Scenes with equal projections give identical charts for the same spec, so a
+/// GUI can skip the rerun after an edit of those fields.
 [[nodiscard]] Scene stabilityInputs(const Scene& scene);
 
 /// Throws std::invalid_argument listing spec.validate(scene) errors.

@@ -68,6 +68,13 @@ struct MeshWaveform {
     int pairCount = 0;                  ///< Z = ceil(c) + 1 tracked pairs (some idle)
 };
 
+/// Tooth pairs a scene's mesh tracks, i.e. the entries mesh.surfaceDeviation may have: the
+/// columns of the stiffness table when one is set (whether or not effects.stiffnessVariation
+/// uses it), else ceil(gamma + c) of the rectangular waveform (c within 1e-12 of an integer
+/// counts as that integer). 0 when the rectangular waveform is undefined (c outside [1, 3) or
+/// gamma outside [0, 1), e.g. NaN).
+[[nodiscard]] int trackedPairCount(const MeshParams& mesh);
+
 /// Builds the waveform for the scene's effects: epsilon is used only when
 /// effects.stiffnessVariation, beta only when effects.frictionBending. Friction does not
 /// enter the stiffness except through beta. Precondition: validate(scene) is empty.

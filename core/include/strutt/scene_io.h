@@ -41,6 +41,9 @@ void saveScene(const Scene& scene, const std::filesystem::path& file);
 /// Override one field by its dotted path, e.g. "friction.mu", "effects.translations",
 /// "pinion.kx". value is JSON-ish text ("0.1", "true", "mathieu"). Throws SceneError naming
 /// the path for unknown paths or wrong types. Range checks are validate()'s job.
+/// mesh.surface_deviation takes a JSON array ("[0, 5e-6]"; empty text or "[]" clears it);
+/// mesh.surface_deviation.N (N = 1 .. 4, the 1-based tooth pair) one number, growing the array
+/// with zeros.
 void applyOverride(Scene& scene, const std::string& path, const std::string& value);
 
 /// Parse a CSV stiffness table (header "phase,k1,k2[,k3]"), validated: throws SceneError
