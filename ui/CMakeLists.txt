@@ -16,6 +16,7 @@ add_library(strutt_ui
   src/chart_job_runner.cpp
   src/chart_defaults.cpp
   src/scene_editor.cpp
+  src/scene_editor_fields.cpp
   src/main_window.cpp
   src/chart_axis_panel.cpp
   src/stability_tab.cpp

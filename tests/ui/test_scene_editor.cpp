@@ -12,6 +12,8 @@
 #include <QSlider>
 #include <QTest>
 #include <QUndoStack>
+#include <limits>
+#include <vector>
 
 #include "strutt/scene_io.h"
 #include "strutt/scene_paths.h"
@@ -258,6 +260,125 @@ TEST_F(SceneEditorFixture, HillScenesShowTheHillGroupOnly) {
     EXPECT_EQ(editor.scene().damping.zeta, 0.01);
     EXPECT_FALSE(editor.editField("hill.omega0", 0));
     EXPECT_TRUE(editor.errorText().contains("hill.omega0"));
+}
+
+TEST_F(SceneEditorFixture, SurfaceDeviationsAreOneRowOfTrackedPairs) {
+    // Table 1: c = 1.4, gamma = 0.28 -> ceil(1.68) = 2 tooth pairs.
+    const QString g1 = QStringLiteral("mesh.surface_deviation.1");
+    const QString g2 = QStringLiteral("mesh.surface_deviation.2");
+    const QString g3 = QStringLiteral("mesh.surface_deviation.3");
+    const QString g4 = QStringLiteral("mesh.surface_deviation.4");
+    for (const QString& path : {g1, g2, g3, g4}) {
+        ASSERT_TRUE(editor.fieldPaths().contains(path)) << path.toStdString();
+        ASSERT_NE(editor.spinBox(path), nullptr);
+        EXPECT_EQ(editor.groupOf(path), QStringLiteral("Mesh"));
+        EXPECT_EQ(editor.unitOf(path), QStringLiteral("m"));  // like the backlash
+        EXPECT_EQ(editor.spinBox(path)->value(), 0.0);
+        const QString tip = editor.spinBox(path)->toolTip();
+        EXPECT_TRUE(tip.contains(QStringLiteral("tooth surface deviation g_i")))
+            << tip.toStdString();
+        EXPECT_TRUE(tip.contains(QStringLiteral("Eq. (13)"))) << tip.toStdString();
+        EXPECT_TRUE(tip.contains(QStringLiteral("g_i > 0 = material removed")));
+        EXPECT_TRUE(tip.contains(QStringLiteral("nonlinear response (contact loss) only")));
+    }
+    EXPECT_TRUE(editor.spinBox(g2)->toolTip().startsWith(QStringLiteral("g\u2082 \u2014")));
+    EXPECT_TRUE(editor.spinBox(g1)->isVisibleTo(&editor));
+    EXPECT_TRUE(editor.spinBox(g2)->isVisibleTo(&editor));
+    EXPECT_FALSE(editor.spinBox(g3)->isVisibleTo(&editor));
+    EXPECT_FALSE(editor.spinBox(g4)->isVisibleTo(&editor));
+    // All in one row: same height on screen, left to right.
+    editor.resize(440, 900);
+    editor.show();
+    EXPECT_EQ(editor.spinBox(g1)->y(), editor.spinBox(g2)->y());
+    EXPECT_LT(editor.spinBox(g1)->x(), editor.spinBox(g2)->x());
+
+    // c = 2.5, gamma = 0.9 -> 4 pairs: all four boxes.
+    ASSERT_TRUE(editor.editField("mesh.contact_ratio", 2.5));
+    ASSERT_TRUE(editor.editField("mesh.gamma", 0.9));
+    EXPECT_TRUE(editor.spinBox(g4)->isVisibleTo(&editor));
+    stack.undo();
+    stack.undo();
+    EXPECT_FALSE(editor.spinBox(g3)->isVisibleTo(&editor));
+    // Dimensionless scenes: no unit.
+    editor.setScene(presetScene("liu-parker-sec5"));
+    EXPECT_EQ(editor.unitOf(g2), QString());
+}
+
+TEST_F(SceneEditorFixture, EditingASurfaceDeviationIsOneUndoableCommand) {
+    const QString g2 = QStringLiteral("mesh.surface_deviation.2");
+    QSignalSpy changed(&editor, &SceneEditor::sceneChanged);
+    editor.spinBox(g2)->setValue(5e-6);  // as typed
+    EXPECT_EQ(editor.scene().mesh.surfaceDeviation, (std::vector<double>{0.0, 5e-6}));
+    EXPECT_EQ(stack.count(), 1);
+    EXPECT_EQ(changed.count(), 1);
+    Scene expected = original;
+    expected.mesh.surfaceDeviation = {0.0, 5e-6};
+    EXPECT_EQ(editor.scene(), expected);  // nothing else changed
+    EXPECT_EQ(stack.undoText(), QStringLiteral("Set Surface deviation g\u2082 to 5e-06"));
+
+    ASSERT_TRUE(editor.editField("mesh.surface_deviation.1", -2e-6));
+    EXPECT_EQ(editor.scene().mesh.surfaceDeviation, (std::vector<double>{-2e-6, 5e-6}));
+    ASSERT_TRUE(editor.editField(g2, 0.0));  // trailing zeros are dropped
+    EXPECT_EQ(editor.scene().mesh.surfaceDeviation, (std::vector<double>{-2e-6}));
+    EXPECT_EQ(stack.count(), 3);
+
+    stack.undo();
+    EXPECT_EQ(editor.scene().mesh.surfaceDeviation, (std::vector<double>{-2e-6, 5e-6}));
+    EXPECT_EQ(editor.spinBox(g2)->value(), 5e-6);
+    stack.undo();
+    stack.undo();
+    EXPECT_EQ(editor.scene(), original);
+    EXPECT_TRUE(editor.scene().mesh.surfaceDeviation.empty());
+    EXPECT_EQ(editor.spinBox(g2)->value(), 0.0);
+    stack.redo();
+    EXPECT_EQ(editor.scene(), expected);
+    EXPECT_EQ(editor.spinBox(g2)->value(), 5e-6);
+    // Setting it back to 0 gives the scene without deviations again.
+    ASSERT_TRUE(editor.editField(g2, 0.0));
+    EXPECT_EQ(editor.scene(), original);
+}
+
+TEST_F(SceneEditorFixture, InvalidSurfaceDeviationsAreNamedAndNeverApplied) {
+    const QString g2 = QStringLiteral("mesh.surface_deviation.2");
+    QSignalSpy rejected(&editor, &SceneEditor::editRejected);
+    EXPECT_FALSE(editor.editField(g2, std::numeric_limits<double>::quiet_NaN()));
+    EXPECT_EQ(editor.scene(), original);
+    EXPECT_EQ(stack.count(), 0);
+    EXPECT_EQ(rejected.count(), 1);
+    EXPECT_TRUE(editor.errorText().contains(QStringLiteral("mesh.surface_deviation.2")))
+        << editor.errorText().toStdString();
+    EXPECT_TRUE(editor.errorText().contains(QStringLiteral("not a finite number")));
+    EXPECT_EQ(editor.fieldError(g2), editor.errorText());
+    EXPECT_TRUE(editor.spinBox(g2)->property("invalid").toBool());
+    editor.spinBox(g2)->setValue(1e-6);  // corrected
+    EXPECT_EQ(editor.scene().mesh.surfaceDeviation, (std::vector<double>{0.0, 1e-6}));
+    EXPECT_TRUE(editor.errorText().isEmpty());
+    EXPECT_FALSE(editor.spinBox(g2)->property("invalid").toBool());
+
+    // Three deviations at c = 2.5, gamma = 0.28 (3 pairs); then c = 1.4 would track only 2:
+    // the c edit is rejected with the deviation's message, nothing changes.
+    ASSERT_TRUE(editor.editField("mesh.contact_ratio", 2.5));
+    ASSERT_TRUE(editor.spinBox(QStringLiteral("mesh.surface_deviation.3"))->isVisibleTo(&editor));
+    ASSERT_TRUE(editor.editField("mesh.surface_deviation.3", 3e-6));
+    const Scene before = editor.scene();
+    const int commands = stack.count();
+    QDoubleSpinBox* c = editor.spinBox("mesh.contact_ratio");
+    c->setValue(1.4);
+    EXPECT_EQ(editor.scene(), before);
+    EXPECT_EQ(stack.count(), commands);
+    EXPECT_EQ(c->value(), 1.4);  // not clamped
+    const QString error = editor.errorText();
+    EXPECT_TRUE(error.contains(QStringLiteral(
+        "mesh.surface_deviation has 3 entries; the waveform tracks 2 tooth pairs for c = 1.4, "
+        "gamma = 0.28")))
+        << error.toStdString();
+    EXPECT_EQ(editor.fieldError("mesh.contact_ratio"), error);
+    // Clearing g_3 first makes the same c acceptable.
+    c->setValue(2.5);
+    ASSERT_TRUE(editor.editField("mesh.surface_deviation.3", 0.0));
+    c->setValue(1.4);
+    EXPECT_EQ(editor.scene().mesh.contactRatio, 1.4);
+    EXPECT_TRUE(editor.errorText().isEmpty()) << editor.errorText().toStdString();
 }
 
 TEST_F(SceneEditorFixture, InvalidFieldPicture) {

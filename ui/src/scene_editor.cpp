@@ -20,21 +20,17 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "number_spin_box.h"
 #include "scene_edit_command.h"
-#include "strutt/scene_paths.h"
+#include "scene_editor_field.h"
+#include "strutt/mesh.h"
 
 namespace strutt::ui {
 namespace {
 
 constexpr int kSliderSteps = 1000;
-const QString kGears = QStringLiteral("Gears");
-const QString kMesh = QStringLiteral("Mesh");
-const QString kFriction = QStringLiteral("Friction");
-const QString kDamping = QStringLiteral("Damping");
-const QString kLoad = QStringLiteral("Load");
-const QString kHill = QStringLiteral("Hill equation");
 
 /// Step of the spin box arrows: about a tenth of the value's magnitude.
 double stepFor(double value, bool integer) {
@@ -45,50 +41,6 @@ double stepFor(double value, bool integer) {
 
 }  // namespace
 
-struct SceneEditor::Field {
-    QString path;
-    QString group;
-    QString label;    ///< "Stiffness variation ε"
-    QString tooltip;  ///< symbol, meaning, equation
-    QString siUnit;   ///< "" for dimensionless quantities
-    bool integer = false;
-    bool physical = false;  ///< has an SI unit in SI scenes (dimensionless otherwise)
-    bool hill = false;      ///< Hill scenes only; otherwise gear pairs (zeta: both)
-    bool hasSlider = false;
-    double sliderMin = 0.0;
-    double sliderMax = 1.0;
-    QDoubleSpinBox* spinBox = nullptr;
-    QSlider* slider = nullptr;
-    QLabel* rowLabel = nullptr;
-    QLabel* unitLabel = nullptr;
-    QLabel* groupError = nullptr;
-    QString error;
-
-    [[nodiscard]] double get(const Scene& scene) const {
-        if (path == QStringLiteral("pinion.teeth")) return scene.pinion.teeth;
-        if (path == QStringLiteral("gear.teeth")) return scene.gear.teeth;
-        Scene probe = scene;
-        probe.model = hill ? ModelKind::Hill : (path == QStringLiteral("damping.zeta") ? scene.model
-                                                                                     : ModelKind::GearPair);
-        return numericField(probe, path.toStdString())
-            .value_or(std::numeric_limits<double>::quiet_NaN());
-    }
-    void set(Scene& scene, double value) const {
-        if (path == QStringLiteral("pinion.teeth")) {
-            scene.pinion.teeth = static_cast<int>(value);
-        } else if (path == QStringLiteral("gear.teeth")) {
-            scene.gear.teeth = static_cast<int>(value);
-        } else {
-            const ModelKind model = scene.model;
-            scene.model = hill ? ModelKind::Hill
-                               : (path == QStringLiteral("damping.zeta") ? model
-                                                                          : ModelKind::GearPair);
-            setNumericField(scene, path.toStdString(), value);
-            scene.model = model;
-        }
-    }
-};
-
 SceneEditor::SceneEditor(QUndoStack* undoStack, QWidget* parent)
     : QWidget(parent), m_undoStack(undoStack) {
     buildFields();
@@ -97,143 +49,6 @@ SceneEditor::SceneEditor(QUndoStack* undoStack, QWidget* parent)
 }
 
 SceneEditor::~SceneEditor() = default;
-
-void SceneEditor::buildFields() {
-    const auto add = [this](QString path, QString group, QString label, QString tooltip,
-                            QString siUnit, bool physical) -> Field& {
-        Field f;
-        f.path = std::move(path);
-        f.group = std::move(group);
-        f.label = std::move(label);
-        f.tooltip = std::move(tooltip);
-        f.siUnit = std::move(siUnit);
-        f.physical = physical;
-        m_fields.push_back(std::move(f));
-        return m_fields.back();
-    };
-    const auto slider = [](Field& f, double lo, double hi) {
-        f.hasSlider = true;
-        f.sliderMin = lo;
-        f.sliderMax = hi;
-    };
-
-    for (const QString& body : {QStringLiteral("pinion"), QStringLiteral("gear")}) {
-        const QString i = body == QStringLiteral("pinion") ? QStringLiteral("1") : QStringLiteral("2");
-        const QString who = body == QStringLiteral("pinion") ? tr("pinion") : tr("gear");
-        add(body + QStringLiteral(".teeth"), kGears, tr("Teeth N%1").arg(i),
-            tr("N%1 \u2014 number of teeth of the %2; base pitch p_b = 2\u03c0 r1 / N1 and "
-               "rpm = 60 f_m / N1 (Sec. 2); allowed 6 \u2264 N \u2264 1000")
-                .arg(i, who),
-            QString(), false)
-            .integer = true;
-        add(body + QStringLiteral(".base_radius"), kGears, tr("Base radius r%1").arg(i),
-            tr("r%1 \u2014 base radius of the %2: lever of the mesh force in the rotational "
-               "equations, Eq. (13); allowed r > 0").arg(i, who),
-            QStringLiteral("m"), true);
-        add(body + QStringLiteral(".inertia"), kGears, tr("Inertia J%1").arg(i),
-            tr("J%1 \u2014 polar mass moment of inertia of the %2, mass matrix M of Eq. (13); "
-               "allowed J > 0").arg(i, who),
-            QStringLiteral("kg m\u00b2"), true);
-        add(body + QStringLiteral(".mass"), kGears, tr("Mass m%1").arg(i),
-            tr("m%1 \u2014 mass of the %2 (translations x%1, y%1), mass matrix M of Eq. (13); "
-               "allowed m > 0").arg(i, who),
-            QStringLiteral("kg"), true);
-        add(body + QStringLiteral(".kx"), kGears, tr("Bearing k_x%1").arg(i),
-            tr("k_x%1 \u2014 bearing stiffness of the %2 off the line of action, K_b of "
-               "Eq. (13); allowed k > 0").arg(i, who),
-            QStringLiteral("N/m"), true);
-        add(body + QStringLiteral(".ky"), kGears, tr("Bearing k_y%1").arg(i),
-            tr("k_y%1 \u2014 bearing stiffness of the %2 along the line of action, K_b of "
-               "Eq. (13); allowed k > 0").arg(i, who),
-            QStringLiteral("N/m"), true);
-    }
-
-    add(QStringLiteral("mesh.k_mean"), kMesh, tr("Mean stiffness k\u0304"),
-        tr("k\u0304 \u2014 mean frictionless mesh stiffness, k = k\u0304 [1 + \u03b5 (n \u2212 c)], "
-           "Eq. (5); allowed k\u0304 > 0"),
-        QStringLiteral("N/m"), true);
-    slider(add(QStringLiteral("mesh.epsilon"), kMesh, tr("Stiffness variation \u03b5"),
-               tr("\u03b5 \u2014 mesh stiffness variation (peak-to-peak / mean), Eq. (5); "
-                  "allowed 0 \u2264 \u03b5 \u2264 1"),
-               QString(), false),
-           0.0, 0.5);
-    slider(add(QStringLiteral("mesh.contact_ratio"), kMesh, tr("Contact ratio c"),
-               tr("c \u2014 contact ratio, mean number of tooth pairs in contact, Eq. (5); "
-                  "allowed 1 \u2264 c < 3"),
-               QString(), false),
-           1.0, 2.5);
-    add(QStringLiteral("mesh.alpha"), kMesh, tr("Load share \u03b1"),
-        tr("\u03b1 \u2014 load share of the leaving pair when double contact starts (Fig. 2, "
-           "Eq. 5); allowed 0 \u2264 \u03b1 \u2264 1"),
-        QString(), false);
-    add(QStringLiteral("mesh.gamma"), kMesh, tr("Entry phase \u03b3"),
-        tr("\u03b3 \u2014 mesh phase at which the next pair enters contact (Fig. 2, Eq. 5); "
-           "allowed 0 \u2264 \u03b3 < 1"),
-        QString(), false);
-    add(QStringLiteral("pressure_angle_deg"), kMesh, tr("Pressure angle \u03c6"),
-        tr("\u03c6 \u2014 pressure angle: length of the line of action and the friction "
-           "levers, Eqs. (6)\u2013(7); allowed 10\u00b0 \u2264 \u03c6 \u2264 35\u00b0"),
-        QStringLiteral("\u00b0"), false);
-
-    slider(add(QStringLiteral("friction.mu"), kFriction, tr("Friction coefficient \u03bc"),
-               tr("\u03bc \u2014 Coulomb friction coefficient in the friction moments L_m, L_\u03bc, "
-                  "Eq. (13); allowed 0 \u2264 \u03bc \u2264 1"),
-               QString(), false),
-           0.0, 0.5);
-    slider(add(QStringLiteral("friction.beta"), kFriction, tr("Friction bending \u03b2"),
-               tr("\u03b2 \u2014 friction bending factor \u03b2 = \u03b2\u0303 \u03bc, Eq. (5); "
-                  "allowed 0 \u2264 \u03b2 < 1"),
-               QString(), false),
-           0.0, 0.5);
-
-    slider(add(QStringLiteral("damping.zeta"), kDamping, tr("Damping ratio \u03b6"),
-               tr("\u03b6 \u2014 modal damping ratio of every mode, damping matrix C of Eq. (13); "
-                  "allowed 0 \u2264 \u03b6 < 1"),
-               QString(), false),
-           0.0, 0.2);
-
-    add(QStringLiteral("load.torque"), kLoad, tr("Torque T1"),
-        tr("T1 \u2014 torque on the pinion: static load of the mesh, Eq. (13); allowed T1 \u2265 0"),
-        QStringLiteral("N m"), true);
-    add(QStringLiteral("load.backlash"), kLoad, tr("Backlash B"),
-        tr("B \u2014 backlash: contact loss \u0393_i of Eq. (13) in the nonlinear response; "
-           "allowed B \u2265 0"),
-        QStringLiteral("m"), true);
-
-    const auto hill = [&](QString path, QString label, QString tooltip) {
-        add(std::move(path), kHill, std::move(label), std::move(tooltip), QString(), false).hill =
-            true;
-    };
-    hill(QStringLiteral("hill.a"), tr("a"),
-         tr("a \u2014 constant part of the Hill stiffness k(t); any finite value"));
-    hill(QStringLiteral("hill.q"), tr("q"),
-         tr("q \u2014 amplitude of the periodic part of k(t) (Mathieu: a \u2212 2q cos 2t); any "
-            "finite value"));
-    hill(QStringLiteral("hill.b"), tr("b"),
-         tr("b \u2014 second parameter of the Meissner / sawtooth waveform; any finite value"));
-    hill(QStringLiteral("hill.period"), tr("Period"),
-         tr("period of the sawtooth waveform (Mathieu: \u03c0, Meissner: 2\u03c0); allowed > 0"));
-    hill(QStringLiteral("hill.omega0"), tr("\u03c9\u2080"),
-         tr("\u03c9\u2080 \u2014 reference frequency of the damping term 2\u03b6\u03c9\u2080x'; "
-            "allowed > 0"));
-
-    m_effects = {
-        {QStringLiteral("effects.stiffness_variation"), tr("Stiffness variation"),
-         tr("\u03b5 acts (off: \u03b5 = 0, constant mesh stiffness k\u0304), Eq. (5)"),
-         &Effects::stiffnessVariation},
-        {QStringLiteral("effects.friction_moment"), tr("Friction moments"),
-         tr("L_m and L_\u03bc, the friction force moments and forces, Eq. (13)"),
-         &Effects::frictionMoment},
-        {QStringLiteral("effects.friction_bending"), tr("Friction bending"),
-         tr("\u03b2 acts (off: \u03b2 = 0), Eq. (5)"), &Effects::frictionBending},
-        {QStringLiteral("effects.translations"), tr("Translations"),
-         tr("x1, x2 off the line of action are simulated, Eq. (13)"), &Effects::translations},
-        {QStringLiteral("effects.contact_loss"), tr("Contact loss"),
-         tr("\u0393_i of Eq. (13) in the nonlinear response (backlash B)"), &Effects::contactLoss},
-        {QStringLiteral("effects.damping"), tr("Damping"),
-         tr("modal damping matrix C, Eq. (13)"), &Effects::damping},
-    };
-}
 
 void SceneEditor::buildLayout() {
     auto* content = new QWidget;
@@ -316,6 +131,34 @@ void SceneEditor::buildLayout() {
         m_gearGroups.push_back(group);
     }
 
+    // The surface deviations g_1 .. g_4 in one row, "g₁ [ ] g₂ [ ] ...", with one unit.
+    const auto addDeviationRow = [&](QGridLayout* grid, int row, QWidget* group, QLabel* error) {
+        Field* first = field(QStringLiteral("mesh.surface_deviation.1"));
+        auto* rowLabel = new QLabel(tr("Surface deviations"), group);
+        rowLabel->setToolTip(first->tooltip);
+        auto* unit = makeUnit(*first, group);
+        auto* box = new QHBoxLayout;
+        box->setSpacing(4);
+        for (auto& f : m_fields) {
+            if (f.pair == 0) continue;
+            auto* spin = makeSpin(f, group);
+            spin->setMinimumWidth(56);
+            auto* pairLabel = new QLabel(f.label.section(QLatin1Char(' '), -1), group);  // "g₂"
+            pairLabel->setToolTip(f.tooltip);
+            pairLabel->setBuddy(spin);
+            f.pairLabel = pairLabel;
+            f.rowLabel = rowLabel;
+            f.unitLabel = unit;
+            f.groupError = error;
+            box->addWidget(pairLabel);
+            box->addWidget(spin, 1);
+        }
+        rowLabel->setBuddy(first->spinBox);
+        grid->addWidget(rowLabel, row, 0);
+        grid->addLayout(box, row, 1);
+        grid->addWidget(unit, row, 2);
+    };
+
     const auto addGroup = [&](const QString& title) {
         auto* group = new QGroupBox(title, content);
         group->setObjectName(QStringLiteral("group.") + title);
@@ -324,6 +167,10 @@ void SceneEditor::buildLayout() {
         int row = 0;
         for (auto& f : m_fields) {
             if (f.group != title) continue;
+            if (f.pair != 0) {
+                if (f.pair == 1) addDeviationRow(grid, row++, group, error);
+                continue;
+            }
             auto* rowLabel = new QLabel(f.label, group);
             rowLabel->setToolTip(f.tooltip);
             rowLabel->setBuddy(makeSpin(f, group));
@@ -483,6 +330,15 @@ void SceneEditor::showScene() {
         if (f.path == QStringLiteral("hill.period")) used = used && m_scene.hill.kind == HillKind::Sawtooth;
         f.spinBox->setEnabled(used);
     }
+    // As many deviations as the mesh tracks tooth pairs (and at least those the scene has).
+    const int pairs = std::clamp(std::max(trackedPairCount(m_scene.mesh),
+                                          static_cast<int>(m_scene.mesh.surfaceDeviation.size())),
+                                 1, kDeviationPairs);
+    for (auto& f : m_fields) {
+        if (f.pair == 0) continue;
+        f.spinBox->setVisible(f.pair <= pairs);
+        f.pairLabel->setVisible(f.pair <= pairs);
+    }
     {
         const QSignalBlocker blocker(m_bendingForm);
         m_bendingForm->setCurrentIndex(m_bendingForm->findData(static_cast<int>(m_scene.mesh.bendingForm)));
@@ -561,13 +417,23 @@ bool SceneEditor::editField(const QString& path, double value, int mergeId) {
     } else if (f->integer && value != std::floor(value)) {
         message = tr("%1 = %2 is not a whole number").arg(path, numberText(value));
     } else {
+        // Rejected: an error on this field, or a new one on another field that depends on it
+        // (lowering c below the pairs that mesh.surface_deviation has entries for).
         Scene candidate = m_scene;
         f->set(candidate, value);
-        for (const auto& error : strutt::validate(candidate))
-            if (QString::fromStdString(error.path) == path) {
+        const std::string own = f->validatePath();
+        std::vector<std::string> known;
+        for (const auto& error : strutt::validate(m_scene)) known.push_back(error.path);
+        const auto errors = strutt::validate(candidate);
+        for (const auto& error : errors)
+            if (error.path == own) {
                 message = QString::fromStdString(error.message);
                 break;
             }
+        for (const auto& error : errors)
+            if (message.isEmpty() &&
+                std::find(known.begin(), known.end(), error.path) == known.end())
+                message = QString::fromStdString(error.message);
     }
     if (!message.isEmpty()) {
         message = QStringLiteral("%1: %2").arg(f->label, message);

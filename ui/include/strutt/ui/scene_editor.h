@@ -22,13 +22,17 @@ namespace strutt::ui {
 
 /// One spin box per numeric field (plus a slider for epsilon, mu, beta, c and zeta), a combo
 /// box for the bending form and a check box per effect, in group boxes inside a scroll area.
+/// The tooth surface deviations g_1 .. g_4 (mesh.surface_deviation) share one row of the Mesh
+/// group, showing as many as the mesh tracks tooth pairs (strutt::trackedPairCount).
 /// Units follow scene.units; tooltips name the paper's symbol and equation; the allowed ranges
 /// are those of strutt::validate().
 ///
 /// Every accepted edit is one command on the QUndoStack (consecutive steps of one slider drag
 /// merge into one). A value validate() rejects is not applied and not clamped: the field keeps
 /// it, turns red with a message under it naming the field and its allowed range, and
-/// errorText() returns that message until the field is corrected or the scene is replaced.
+/// errorText() returns that message until the field is corrected or the scene is replaced. An
+/// edit that makes another field invalid is rejected the same way (lowering c below the tooth
+/// pairs that have a surface deviation).
 /// GUI thread only.
 class SceneEditor : public QWidget {
     Q_OBJECT
@@ -42,7 +46,9 @@ public:
     void setScene(const strutt::Scene& scene);
     [[nodiscard]] const strutt::Scene& scene() const { return m_scene; }
 
-    /// Paths of the numeric fields ("pinion.teeth", "mesh.epsilon", ...), in display order.
+    /// Paths of the numeric fields ("pinion.teeth", "mesh.epsilon", ...), in display order. The
+    /// deviation g_i is "mesh.surface_deviation.i" (i = 1 .. 4, the 1-based tooth pair, as for
+    /// --set); validate() names it "mesh.surface_deviation[i - 1]".
     [[nodiscard]] QStringList fieldPaths() const;
     /// Paths of the effect switches ("effects.stiffness_variation", ...).
     [[nodiscard]] QStringList effectPaths() const;
