@@ -38,7 +38,8 @@ add_library(strutt_core
   src/work_precision.cpp
   src/tongue.cpp
   src/response.cpp src/static_analysis.cpp
-  src/piecewise_response.cpp src/sweep.cpp
+  src/piecewise_response.cpp src/sweep.cpp src/contact_levels.cpp
+  src/piecewise_kernels.cpp
   "${STRUTT_PRESETS_CPP}")
 add_library(strutt::core ALIAS strutt_core)
 target_include_directories(strutt_core PUBLIC

@@ -22,7 +22,7 @@ add_executable(strutt_core_tests
   core/test_work_precision.cpp
   core/test_tongue.cpp
   core/test_response.cpp core/test_static.cpp
-  core/test_piecewise_response.cpp core/test_sweep.cpp
+  core/test_piecewise_response.cpp core/test_sweep.cpp core/test_surface_deviation.cpp
   core/reference/hill_references.cpp)
 target_include_directories(strutt_core_tests PRIVATE core)
 target_link_libraries(strutt_core_tests PRIVATE strutt::core GTest::gtest_main quadmath

@@ -6,25 +6,38 @@
 // State: balanced and augmented, w = [x; v / s; ell] (x = u, y1, y2), with s the balance scale
 // of the Floquet engine and ell a length scale, so that the constant forcing is a column of the
 // first-order matrix and every one-step map is linear in w: w(t + h) = Phi w(t).
-// Drive contact: x'' + Bm x' + A(tau) x = f (A of GearPairModel::periodicSystem, f = F / J_e on
-// u). Gap: A -> A_gap = M^-1 K_bearing (constant). Back contact: the drive system in the shifted
-// coordinate x + B e_u (K_bearing e_u = 0, e^T e_u = 1), so its map is S^-1 Phi_drive S.
+// Contact state: the interval of delta between the pair thresholds g_j and g_j - B
+// (contact_levels.h). In it, x'' + Bm x' + A(tau) x = f(tau) with A = A_gap + sum A_j over the
+// pairs j in the mesh that touch (drive or back) and f = F / J_e e_u + sum A_j e_u o_j (their
+// forces k_j (delta - o_j), o_j = g_j or g_j - B); A_gap = M^-1 K_bearing. When every touching
+// pair has the same offset o (always so while all g_j are equal, e.g. the paper's g_j = 0: drive
+// o = 0, back o = -B) this is the drive system of GearPairModel::periodicSystem in the shifted
+// coordinate x - o e_u (K_bearing e_u = 0, e^T e_u = 1), so the drive map serves it as
+// S^-1 Phi_drive S. Other combinations get their own maps, built on first use.
 #include <array>
+#include <deque>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "contact_levels.h"
 #include "strutt/model.h"
 #include "strutt/response.h"
 
 namespace strutt::detail {
 
+inline constexpr double kGaussNode[4] = {0.5 - 0.5 * 0.8611363115940526, 0.5 - 0.5 * 0.3399810435848563,
+                                         0.5 + 0.5 * 0.3399810435848563, 0.5 + 0.5 * 0.8611363115940526};
+inline constexpr double kGaussWeight[4] = {0.5 * 0.3478548451374538, 0.5 * 0.6521451548625461,
+                                           0.5 * 0.6521451548625461, 0.5 * 0.3478548451374538};
+inline constexpr int kMaxTerms = 64;  ///< terms of a local expansion
+inline double maxAbs3(const Eigen::Vector3d& v) { return v.cwiseAbs().maxCoeff(); }
+
 using Vec7 = Eigen::Matrix<double, 7, 1>;
 using Mat7 = Eigen::Matrix<double, 7, 7>;
 using Row7 = Eigen::Matrix<double, 1, 7>;
-
-constexpr int kPwDrive = 1, kPwGap = 0, kPwBack = -1;
 
 struct PiecewiseSettings {
     double fm = 1.0;
@@ -57,7 +70,13 @@ public:
     /// Full-model order [u, x1, y1, x2, y2]; x1, x2 ignored. Sets the contact state by classify.
     void setState(const double x[5], const double v[5]);
     void getState(double x[5], double v[5]) const;
+    /// Contact state: interval index of ContactLevels (0: every pair in drive contact).
     [[nodiscard]] int mode() const { return m_mode; }
+    [[nodiscard]] const ContactLevels& levels() const { return m_levels; }
+    /// Gamma_i of pairs 1 .. outputPairs (ResponseSample::contact) and whether a pair in the mesh
+    /// at the current time is not in drive contact.
+    [[nodiscard]] std::vector<int> contactVector(int outputPairs) const;
+    [[nodiscard]] bool contactLoss() const;
     [[nodiscard]] double time() const { return m_t; }
     [[nodiscard]] double period() const { return m_T; }
     [[nodiscard]] const Vec7& balancedState() const { return m_w; }
@@ -93,8 +112,22 @@ private:
         double h = 0.0;
         long long repeat = 1;  ///< identical consecutive sub-steps (constant segments)
         int sample = -1;    ///< sample index at the end of the last repeat, -1 if none
-        int map = 0;        ///< index into m_maps (drive); gap maps in m_gapMaps
-        int gapMap = 0;
+        int map = 0;        ///< index into m_maps of the drive map
+    };
+    /// Generator of one contact combination on one segment: A(sigma), f(sigma) as polynomials in
+    /// the local time (ascending powers).
+    struct Gen {
+        std::array<Eigen::Matrix3d, 3> A;
+        std::array<Eigen::Vector3d, 3> f;
+        int degA = 0, degF = 0;
+        [[nodiscard]] Gen shifted(double tau) const;  ///< coefficients about sigma = tau
+    };
+    /// How sub-step i advances in contact interval iv (resolved on first use).
+    struct MapRef {
+        int map = -1;        ///< index into m_maps; -1: not resolved yet
+        int gen = 0;         ///< index into m_gens (local expansions)
+        double shift = 0.0;  ///< o: the map acts on w - o e_u
+        bool loss = false;   ///< a pair in the mesh is not in drive contact
     };
     struct Map {
         Mat7 phi;
@@ -105,22 +138,22 @@ private:
     struct Expansion {
         int terms = 0;
         double H = 0.0;
-        std::array<Vec7, 64> c;  ///< w(sigma) = sum c_k (sigma / H)^k
+        std::array<Vec7, kMaxTerms> c;  ///< w(sigma) = sum c_k (sigma / H)^k
         [[nodiscard]] Vec7 at(double t) const;
         [[nodiscard]] Vec7 rateAt(double t) const;  ///< d w / d t (normalised t), divide by H
     };
 
+    void buildGenerators();
     void buildGrid();
-    Map buildMap(int seg, double tau0, double h, bool gap) const;
-    void coefficients(int seg, double tau, bool gap, std::array<Eigen::Matrix3d, 3>& A, int& deg) const;
-    void expand(const Vec7& w0, int seg, double tau, double H, int mode, Expansion& e);
-    [[nodiscard]] double gValue(const Vec7& w, int which) const;
-    [[nodiscard]] Vec7 applyMap(const Map& m, const Vec7& w, int mode) const;
-    bool eventStep(const Sub& sub, double tau0);
-    void accumulateRows(const Map& m, const Vec7& w, int mode, double h);
-    void accumulateExpansion(const Expansion& e, double t1, int mode);
+    Map buildMap(const Gen& gen, double tau0, double h) const;
+    const MapRef& ref(std::size_t sub, int iv);
+    void expand(const Vec7& w0, const Gen& gen, double tau, double H, double shift, Expansion& e);
+    [[nodiscard]] Vec7 applyMap(const Map& m, const Vec7& w, double shift) const;
+    bool eventStep(std::size_t subIndex, double tau0);
+    void accumulateRows(const Map& m, const Vec7& w, double shift, double h, bool loss);
+    void accumulateExpansion(const Expansion& e, double t1, bool loss);
     /// Eq. (55) integrals, extremes and loss time from u at the 4 Gauss nodes of a piece of length len.
-    void accumulateGauss(const std::array<double, 4>& uq, double len, int mode);
+    void accumulateGauss(const std::array<double, 4>& uq, double len, bool loss);
     void noteU(double u);
     void hermiteExtremes(const Vec7& wa, const Vec7& wb, double h);
     int classifyState(const Vec7& w, int previous) const;
@@ -128,17 +161,25 @@ private:
 
     const GearPairModel& m_model;
     PiecewiseSettings m_set;
+    ContactLevels m_levels;
     double m_T = 1.0;
-    double m_s = 1.0, m_ell = 1.0, m_B = 0.0, m_band = 0.0, m_omegaMax = 1.0;
+    double m_s = 1.0, m_ell = 1.0, m_band = 0.0, m_omegaMax = 1.0;
     Eigen::Matrix3d m_Bm, m_Agap;
     Eigen::Vector3d m_f;  ///< forcing (mass-normalised)
     std::vector<std::vector<Eigen::Matrix3d>> m_segA;  ///< per segment, time coefficients
-    std::vector<double> m_segStart;                    ///< in time units
+    /// Per segment and trailing pair j: that pair's share of A (time coefficients, degree <= 2).
+    std::vector<std::vector<std::array<Eigen::Matrix3d, 3>>> m_pairA;
+    std::vector<int> m_pairDeg;          ///< per segment: highest degree of any pair's share
+    std::vector<double> m_segStart;      ///< in time units
     std::vector<Sub> m_subs;
-    std::vector<Map> m_maps, m_gapMaps;
+    std::deque<Map> m_maps;              ///< deque: maps built on first use keep references valid
+    std::vector<Gen> m_gens;             ///< [0]: gap, [1 + seg]: drive, then combinations
+    std::map<std::pair<int, int>, int> m_comboGen;      ///< (segment, combination code) -> gen
+    std::map<std::pair<int, double>, int> m_genMapCache;  ///< constant gens: (gen, h) -> map
+    std::vector<MapRef> m_refs;          ///< sub-step x interval
     Vec7 m_w = Vec7::Zero();
-    Vec7 m_shift = Vec7::Zero();  ///< B e_u in the balanced state
-    int m_mode = kPwDrive;
+    int m_mode = 0;
+    std::size_t m_sub = 0;               ///< sub-step being marched (contactLoss, meshForce)
     double m_t = 0.0;
     long long m_periodIndex = 0;
     ResponseStatus m_status = ResponseStatus::Ok;

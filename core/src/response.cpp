@@ -1,9 +1,9 @@
 // Transient response of Eq. (13), event-driven ARKODE ERKStep integration (see response.h).
 //
 // Between two events the right-hand side is smooth: the mesh segment is fixed (a stop time at
-// every segment boundary) and so is the contact state (held fixed, its changes located as roots
-// of delta - g and delta - g + B, g = 0). After every stop or root the integrator is
-// re-initialised at the event with the new segment / contact state.
+// every segment boundary) and so is the contact state, an interval of delta between the pair
+// thresholds g_i and g_i - B (contact_levels.h), held fixed while its two ends are roots. After
+// every stop or root the integrator is re-initialised at the event with the new segment / state.
 #include "strutt/response.h"
 
 #include <arkode/arkode_butcher_erk.h>
@@ -16,6 +16,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "contact_levels.h"
 #include "floquet_internal.h"
 #include "piecewise_response.h"
 #include "strutt/mesh.h"
@@ -24,7 +25,6 @@
 namespace strutt {
 namespace {
 
-constexpr int kDrive = 1, kGap = 0, kBack = -1;
 constexpr int kFullU = 0, kFullX1 = 1, kFullY1 = 2, kFullX2 = 3, kFullY2 = 4;
 
 struct Problem {
@@ -36,35 +36,33 @@ struct Problem {
     double F = 0.0;            // load on u
     double mu = 0.0;
     double lev0 = 0.0, lev1 = 0.0;  // lever(l) = lev0 + lev1 l
-    double B = 0.0;            // backlash
+    const detail::ContactLevels* levels = nullptr;
     bool nonlinear = false;
     double T = 1.0;
     // Current piece.
     const MeshSegment* segment = nullptr;
     double tSegStart = 0.0;
-    int mode = kDrive;
+    int mode = 0;             // interval of delta (contact_levels.h); 0 = every pair in drive contact
     bool rootsActive = true;  // off while an event time is refined
     long long rhsCalls = 0;
 
     [[nodiscard]] double deflection(const double* x) const { return x[iu] + x[iy1] - x[iy2]; }
 
-    /// Tooth force per unit stiffness for the held contact state.
-    [[nodiscard]] double stretch(double delta) const {
-        if (!nonlinear || mode == kDrive) return delta;
-        if (mode == kGap) return 0.0;
-        return delta + B;
-    }
-
-    /// Generalised mesh forces (left-hand side of Eq. 13) at local time t.
+    /// Generalised mesh forces (left-hand side of Eq. 13) at local time t: pair j pushes with
+    /// k_j (delta - o_j) in drive or back contact (o_j = g_j or g_j - B), not at all in the gap.
+    /// Linear: every pair in drive contact (interval 0).
     void meshForces(double t, const double* x, double* f, double& total) const {
         const double s = (t - tSegStart) / T;  // local phase
-        const double st = stretch(deflection(x));
+        const double d = deflection(x);
+        const int iv = nonlinear ? mode : 0;
         double P = 0.0, moment = 0.0, lateral = 0.0;
-        for (const PairPiece& p : segment->pairs) {
-            if (!p.inContact) continue;
+        for (std::size_t j = 0; j < segment->pairs.size(); ++j) {
+            const PairPiece& p = segment->pairs[j];
+            const int jj = static_cast<int>(j);
+            if (!p.inContact || levels->gamma(iv, jj) == 0) continue;
             const double k = p.k0 + p.k1 * s;
             const double l = p.l0 + p.l1 * s;
-            const double Pi = k * st;
+            const double Pi = k * (d - levels->offset(iv, jj));
             P += Pi;
             moment += mu * p.sign * (lev0 + lev1 * l) * Pi;
             lateral += mu * p.sign * Pi;
@@ -111,28 +109,12 @@ int roots(sunrealtype /*t*/, N_Vector y, sunrealtype* g, void* user) {
         g[0] = g[1] = 1.0;  // no sign change
         return 0;
     }
+    // The two ends of the held interval, both positive inside it (1 where there is no end).
     const double d = pr->deflection(N_VGetArrayPointer(y));
-    g[0] = d;          // delta - g_i, g_i = 0
-    g[1] = d + pr->B;  // delta - g_i + B
+    const double lo = pr->levels->lower(pr->mode), hi = pr->levels->upper(pr->mode);
+    g[0] = std::isfinite(lo) ? d - lo : 1.0;
+    g[1] = std::isfinite(hi) ? hi - d : 1.0;
     return 0;
-}
-
-/// Contact state from position and velocity; `band` absorbs the root location error.
-int classify(double d, double dv, double B, double band, int previous) {
-    if (d > band) return kDrive;
-    if (d < -B - band) return kBack;
-    const bool zeroWidth = B <= 2.0 * band;
-    if (std::abs(d) <= band) {
-        if (dv > 0) return kDrive;
-        if (dv < 0) return zeroWidth ? kBack : kGap;
-        return previous;
-    }
-    if (std::abs(d + B) <= band) {
-        if (dv < 0) return kBack;
-        if (dv > 0) return zeroWidth ? kDrive : kGap;
-        return previous;
-    }
-    return kGap;
 }
 
 struct Sundials {
@@ -251,7 +233,8 @@ ResponseResult simulatePiecewise(const Scene& scene, const GearPairModel& model,
         prop.getState(r.x, r.v);
         r.delta = prop.deflection();
         r.meshForce = prop.meshForce();
-        r.contact.assign(static_cast<std::size_t>(out.pairCount), prop.mode());
+        r.contact = prop.contactVector(out.pairCount);
+        r.contactLoss = prop.contactLoss();
         out.samples.push_back(std::move(r));
     };
     record(0.0);
@@ -345,7 +328,8 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     pr.lev1 = g.leverSlope();     // signed lever of Eq. (12), friction.moment_sign
     pr.lev0 = g.leverConstant();
     pr.nonlinear = out.model == ResponseModel::Nonlinear;
-    pr.B = scene.load.backlash;
+    const detail::ContactLevels levels(scene, w.pairCount);
+    pr.levels = &levels;
     pr.T = T;
 
     // Initial state.
@@ -374,7 +358,7 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     // Length scale for tolerances and the event band.
     double omegaMax = 0.0;
     for (double om : model.modes().omega) omegaMax = std::max(omegaMax, om);
-    double scale = std::max(pr.B, std::abs(pr.F) / scene.mesh.kMean);
+    double scale = std::max({scene.load.backlash, std::abs(pr.F) / scene.mesh.kMean, levels.maxAbsDeviation()});
     for (int i = 0; i < 5; ++i)
         scale = std::max({scale, std::abs(x0[i]), omegaMax > 0 ? std::abs(v0[i]) / omegaMax : 0.0});
     if (!(scale > 0)) scale = 1.0;
@@ -396,9 +380,26 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
             r.v[dofs[static_cast<std::size_t>(a)]] = s[n + a];
         }
         r.delta = pr.deflection(s);
+        // Forces and loss of the segment that contains t, right-continuous at segment ends (as
+        // sampleMesh and the piecewise method): the stop at a segment end precedes the switch.
+        const MeshSegment* held = pr.segment;
+        const double heldStart = pr.tSegStart;
+        const double cycles = std::floor(t / T + 1e-12);
+        const double phase = std::max(t / T - cycles, 0.0);
+        for (const MeshSegment& sg : w.segments)
+            if (phase < sg.phaseEnd - 1e-12 || &sg == &w.segments.back()) {
+                pr.segment = &sg;
+                pr.tSegStart = (cycles + sg.phaseStart) * T;
+                break;
+            }
         double f[5];
         pr.meshForces(t, s, f, r.meshForce);
-        r.contact.assign(static_cast<std::size_t>(out.pairCount), pr.nonlinear ? pr.mode : kDrive);
+        const int iv = pr.nonlinear ? pr.mode : 0;
+        r.contact = levels.contactVector(iv, out.pairCount);
+        for (std::size_t j = 0; j < pr.segment->pairs.size(); ++j)
+            if (pr.segment->pairs[j].inContact && levels.gamma(iv, static_cast<int>(j)) != 1) r.contactLoss = true;
+        pr.segment = held;
+        pr.tSegStart = heldStart;
         out.samples.push_back(std::move(r));
     };
 
@@ -409,7 +410,7 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     auto segEnd = [&] { return (static_cast<double>(period) + w.segments[seg].phaseEnd) * T; };
     pr.segment = &w.segments[seg];
     pr.tSegStart = segStart();
-    if (pr.nonlinear) pr.mode = classify(pr.deflection(Y), deflectionVel(Y), pr.B, band, kDrive);
+    if (pr.nonlinear) pr.mode = levels.classify(pr.deflection(Y), deflectionVel(Y), band, 0);
 
     sd.mem = ERKStepCreate(rhs, 0.0, sd.y, sd.ctx);
     if (sd.mem == nullptr) throw std::runtime_error("ERKStepCreate failed");
@@ -429,11 +430,8 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     }
     auto configurePiece = [&] {
         if (pr.nonlinear) {
-            // Only the crossings that leave the held state (a root on the far side of the
-            // bracket cannot fire again).
+            // Only the crossings that leave the held interval (both root functions fall there).
             int dir[2] = {-1, -1};
-            if (pr.mode == kGap) dir[0] = +1, dir[1] = -1;
-            if (pr.mode == kBack) dir[0] = +1, dir[1] = +1;
             ERKStepSetRootDirection(sd.mem, dir);
         }
     };
@@ -500,7 +498,7 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
             // ARKODE locates the root on its interpolant (error ~1e-6 relative at tight rtol);
             // refine by Newton on the exactly integrated deflection from the anchor.
             ERKStepGetRootInfo(sd.mem, rootsFound);
-            const double boundary = rootsFound[0] != 0 ? 0.0 : -pr.B;
+            const double boundary = rootsFound[0] != 0 ? levels.lower(pr.mode) : levels.upper(pr.mode);
             double tr = t;
             for (int it = 0; it < 6; ++it) {
                 flag = integrateFromAnchor(tr);
@@ -518,14 +516,14 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
                 break;
             }
             t = tr;
-            const int next = classify(pr.deflection(Y), deflectionVel(Y), pr.B, band, pr.mode);
+            const int next = levels.classify(pr.deflection(Y), deflectionVel(Y), band, pr.mode);
             if (next != pr.mode) {
-                out.events.push_back({t, pr.mode, next});
-                ++out.eventCount;
+                const int added = levels.appendEvents(t, pr.mode, next, out.events);
+                out.eventCount += added;
                 pr.mode = next;
                 const auto p = static_cast<long long>(std::floor(t / T));
                 if (p != eventPeriod) eventPeriod = p, eventsThisPeriod = 0;
-                ++eventsThisPeriod;
+                eventsThisPeriod += added;
             }
             stalled = (lastEvent >= 0 && t - lastEvent <= tTol) ? stalled + 1 : 0;
             lastEvent = t;

@@ -277,7 +277,7 @@ SweepResult runSweep(const Scene& scene, const SweepSpec& spec, const std::atomi
                     s1 += wgt * u * dt, s2 += wgt * u * u * dt;
                     if (full) {
                         uMax = std::max(uMax, r.samples[k].x[0]), uMin = std::min(uMin, r.samples[k].x[0]);
-                        if (k + 1 < last && r.samples[k].contact.at(0) != 1) lossTime += dt;
+                        if (k + 1 < last && r.samples[k].contactLoss) lossTime += dt;
                         if (k + 1 < last && (k - first) % 4 == 0) samples.push_back(r.samples[k].x[0]);
                     }
                 }

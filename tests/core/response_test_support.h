@@ -59,4 +59,16 @@ inline ImpactCase analyticImpact(double B, double V, double periods = 5.0) {
     return c;
 }
 
+/// Table 1 preset, kicked from the static solution so that the teeth separate.
+inline ResponseSpec table1Kick(double fm, double periods) {
+    ResponseSpec sp;
+    sp.fm = fm;
+    sp.periods = periods;
+    sp.model = ResponseModel::Nonlinear;
+    sp.initial = InitialKind::StaticPerturbation;
+    sp.initialVelocity[0] = -0.3;  // m/s: about 4 static deflections at f1
+    sp.samplesPerPeriod = 20;
+    return sp;
+}
+
 }  // namespace strutt::responsetest

@@ -52,17 +52,7 @@ Agreement compare(const ResponseResult& a, const ResponseResult& b) {
     return g;
 }
 
-/// Table 1 preset, kicked from the static solution so that the teeth separate.
-ResponseSpec table1Kick(double fm, double periods) {
-    ResponseSpec sp;
-    sp.fm = fm;
-    sp.periods = periods;
-    sp.model = ResponseModel::Nonlinear;
-    sp.initial = InitialKind::StaticPerturbation;
-    sp.initialVelocity[0] = -0.3;  // m/s: about 4 static deflections at f1
-    sp.samplesPerPeriod = 20;
-    return sp;
-}
+using responsetest::table1Kick;
 
 TEST(PiecewiseResponse, LinearGrowthMatchesFloquetExponent) {
     Scene s = presetScene("liu-parker-sec5");

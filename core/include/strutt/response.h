@@ -10,13 +10,15 @@
 // every mesh segment boundary is a stop time and every contact-state change of a pair a root;
 // the integrator is re-initialised after each, so no discontinuity is stepped over.
 //
-// Nonlinear tooth force of pair i (MODEL-NOTES): with delta = u + y1 - y2 and gap g_i (= 0),
+// Nonlinear tooth force of pair i (MODEL-NOTES): with delta = u + y1 - y2 and the surface
+// deviation g_i (scene mesh.surface_deviation, 0 by default),
 //   P_i = k_i (delta - g_i)       drive contact (delta > g_i),           Gamma_i = +1
 //   P_i = 0                       gap (g_i - B <= delta <= g_i),         Gamma_i =  0
 //   P_i = k_i (delta - g_i + B)   back contact (delta < g_i - B),        Gamma_i = -1
 // and every k_i delta of Eq. (13) is replaced by P_i (also in L_m, L_mu: the friction of a pair
 // is mu sgn(v_i) P_i, with the nominal sliding direction and the arms of the drive flank).
-// Linear: P_i = k_i delta for all pairs and no load unless ResponseSpec::applyLoad.
+// Linear: P_i = k_i (delta - g_i) for all pairs (Gamma_i = 1) and no load unless
+// ResponseSpec::applyLoad; with g_i != 0 the deviations act as a static transmission error.
 //
 // Integration details: every sample time is a stop time too (recorded states are step ends,
 // never interpolated). ARKODE locates a root on its dense-output interpolant; the event time is
@@ -26,8 +28,11 @@
 // order-6 Verner 8-5-6 took 6x the steps (3.4x the rhs evaluations) and drifted 3e4 times more
 // in energy (1.8e-5 vs 6e-10 over 20 time units, Sec. 5 scene); Verner and Dormand-Prince
 // remain selectable.
-// Contact states: with g_i = 0 (the paper) all pairs share one separation state, so two root
-// functions (delta, delta + B) serve every pair; idle pairs (k_i = 0) carry no force.
+// Contact states: all pairs see the same delta, so the thresholds g_i and g_i - B cut the delta
+// axis into intervals that fix every Gamma_i (contact_levels.h); both methods hold the interval
+// and stop where delta leaves it (two root functions: its lower and upper end). With g_i = 0
+// (the paper) the intervals are drive, gap and back, shared by every pair; idle pairs (k_i = 0)
+// carry no force.
 // Chatter never hangs: more than maxEventsPerPeriod events in one mesh period end the run with
 // EventLimit, maxStalledEvents consecutive events within 1e-12 T of each other with Zeno.
 //
@@ -110,14 +115,18 @@ struct ResponseSample {
     double x[5] = {0, 0, 0, 0, 0};  ///< [u, x1, y1, x2, y2]; untracked DOFs are 0
     double v[5] = {0, 0, 0, 0, 0};  ///< velocities, same order
     double delta = 0.0;             ///< u + y1 - y2
-    std::vector<int> contact;       ///< Gamma_i per pair (output order: pair 1, 2[, 3]); the
-                                    ///< separation state of delta, also for idle pairs
+    std::vector<int> contact;       ///< Gamma_i per pair (output order: pair 1, 2[, 3]): the
+                                    ///< separation state of delta - g_i, also for idle pairs
+    bool contactLoss = false;       ///< a pair in the mesh at this instant is not in drive contact
     double meshForce = 0.0;         ///< sum of tooth forces P_i
 };
 
 struct ContactEvent {
     double t = 0.0;
-    int from = 1, to = 1;  ///< Gamma before / after (common to all pairs while g_i = 0)
+    int from = 1, to = 1;  ///< Gamma before / after of the pair
+    /// 1-based pair (stiffness-table numbering) whose Gamma changed; 0: every pair, which share
+    /// one separation state when all surface deviations g_i are equal (the paper: g_i = 0).
+    int pair = 0;
 };
 
 struct ResponseCost {

@@ -1,0 +1,227 @@
+// Tooth surface deviation g_i of Eq. (13) (scene mesh.surface_deviation) in the transient
+// response: per-pair contact states on both integrators, against exact invariants and a
+// closed-form static deflection.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "strutt/mesh.h"
+#include "strutt/model.h"
+#include "strutt/response.h"
+#include "strutt/scene_io.h"
+#include "response_test_support.h"
+
+namespace strutt {
+namespace {
+
+using responsetest::table1Kick;
+
+constexpr ResponseMethod kMethods[2] = {ResponseMethod::Piecewise, ResponseMethod::Reference};
+
+ResponseResult run(const Scene& s, ResponseSpec sp, ResponseMethod m) {
+    sp.method = m;
+    return simulateResponse(s, sp);
+}
+
+double staticDeflection(const Scene& s) { return s.load.torque / s.pinion.baseRadius / s.mesh.kMean; }
+
+Scene table1(std::vector<double> g) {
+    Scene s = presetScene("liu-parker-table1");
+    s.mesh.surfaceDeviation = std::move(g);
+    return s;
+}
+
+/// Worst |x_a - x_b| over the samples (u, y1, y2) relative to max |x_b|, u of b shifted by du.
+double stateDifference(const ResponseResult& a, const ResponseResult& b, double du = 0.0) {
+    EXPECT_EQ(a.samples.size(), b.samples.size());
+    double scale = 0, worst = 0;
+    for (const auto& s : b.samples)
+        for (int i : {0, 2, 4}) scale = std::max(scale, std::abs(s.x[i]));
+    for (std::size_t k = 0; k < std::min(a.samples.size(), b.samples.size()); ++k)
+        for (int i : {0, 2, 4})
+            worst = std::max(worst, std::abs(a.samples[k].x[i] - b.samples[k].x[i] - (i == 0 ? du : 0.0)) / scale);
+    return worst;
+}
+
+/// Worst event-time difference / T; the event lists must match in count, pair and states.
+double eventDifference(const ResponseResult& a, const ResponseResult& b) {
+    EXPECT_EQ(a.events.size(), b.events.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < std::min(a.events.size(), b.events.size()); ++i) {
+        EXPECT_EQ(a.events[i].pair, b.events[i].pair) << i;
+        EXPECT_EQ(a.events[i].from, b.events[i].from) << i;
+        EXPECT_EQ(a.events[i].to, b.events[i].to) << i;
+        worst = std::max(worst, std::abs(a.events[i].t - b.events[i].t) / a.period);
+    }
+    return worst;
+}
+
+// An equal deviation g on every pair is a change of origin: x(t; g) = x(t; 0) + g e_u exactly
+// (the tooth forces see delta - g, the bearings do not see u). Both methods, linear and with
+// contact loss; the state stays shared (events carry pair = 0).
+TEST(SurfaceDeviation, EqualDeviationsShiftTheSolution) {
+    const Scene s0 = table1({});
+    const double g = 0.4 * staticDeflection(s0);
+    const Scene sg = table1({g, g});
+    for (ResponseModel model : {ResponseModel::Nonlinear, ResponseModel::Linear}) {
+        for (ResponseMethod m : kMethods) {
+            ResponseSpec sp = table1Kick(2000.0, 30);
+            sp.model = model;
+            sp.applyLoad = true;
+            const ResponseResult r0 = run(s0, sp, m);
+            sp.initialDisplacement[0] += g;
+            const ResponseResult rg = run(sg, sp, m);
+            ASSERT_EQ(r0.status, ResponseStatus::Ok) << r0.message;
+            ASSERT_EQ(rg.status, ResponseStatus::Ok) << rg.message;
+            const double de = eventDifference(rg, r0);
+            const double dx = stateDifference(rg, r0, g);
+            std::printf("[deviation] equal g, %s %s: %zu events, event time %.2e T, state %.2e\n",
+                        model == ResponseModel::Linear ? "linear" : "nonlinear",
+                        std::string(responseMethodName(m)).c_str(), rg.events.size(), de, dx);
+            if (model == ResponseModel::Nonlinear) {
+                EXPECT_GT(rg.events.size(), 50u);
+            }
+            for (const auto& e : rg.events) EXPECT_EQ(e.pair, 0);
+            EXPECT_LT(de, 1e-8);
+            EXPECT_LT(dx, 1e-7);
+        }
+    }
+}
+
+// In a single-contact segment with constant stiffness (no friction) the settled deflection is
+// F / k + g_i of the one pair in contact (P = k (delta - g_i) = F): pair 1 carries [0, gamma),
+// pair 2 [c - 1 + gamma, 1). Heavy damping settles the ringing of each segment change within
+// ~0.4 ms of the 14 ms segments at 20 Hz.
+TEST(SurfaceDeviation, SingleContactDeflectionIsLoadOverStiffnessPlusDeviation) {
+    Scene s = table1({});
+    s.friction.mu = 0;
+    s.friction.beta = 0;
+    s.damping.zeta = 0.2;
+    const double dS = staticDeflection(s);
+    s.mesh.surfaceDeviation = {0.3 * dS, -0.2 * dS};
+    const GearPairModel model(s);
+    const double F = s.load.torque / model.geometry().r1;
+    for (ResponseModel rm : {ResponseModel::Linear, ResponseModel::Nonlinear})
+        for (ResponseMethod m : kMethods) {
+            ResponseSpec sp;
+            sp.fm = 20.0;
+            sp.periods = 3;
+            sp.model = rm;
+            sp.applyLoad = true;
+            sp.samplesPerPeriod = 100;
+            const ResponseResult r = run(s, sp, m);
+            ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
+            double worst = 0;
+            int checked = 0;
+            for (const auto& smp : r.samples) {
+                const double phase = smp.t * sp.fm - std::floor(smp.t * sp.fm + 1e-9);
+                if (smp.t < 1.0 / sp.fm) continue;  // the first period settles the start
+                int pair = 0;
+                if (std::abs(phase - 0.27) < 1e-6) pair = 1;  // end of [0, 0.28)
+                if (std::abs(phase - 0.99) < 1e-6) pair = 2;  // end of [0.68, 1)
+                if (pair == 0) continue;
+                const MeshSample ms = sampleMesh(model.waveform(), model.geometry(), 0.0, phase);
+                const double expected = F / ms.km + s.mesh.surfaceDeviation[static_cast<std::size_t>(pair - 1)];
+                worst = std::max(worst, std::abs(smp.delta - expected) / dS);
+                ++checked;
+                EXPECT_EQ(smp.contact.at(static_cast<std::size_t>(pair - 1)), 1);
+            }
+            std::printf("[deviation] single-contact deflection, %s %s: %d samples, worst %.2e of F/k\n",
+                        rm == ResponseModel::Linear ? "linear" : "nonlinear",
+                        std::string(responseMethodName(m)).c_str(), checked, worst);
+            EXPECT_EQ(checked, 4);
+            EXPECT_LT(worst, 1e-6);
+        }
+}
+
+// Unequal deviations split the separation state: the exact piecewise propagator and the ARKODE
+// reference find the same per-pair events (pair, states, time) and the same states.
+TEST(SurfaceDeviation, PiecewiseMatchesReferenceWithUnequalDeviations) {
+    const double dS = staticDeflection(table1({}));
+    const std::vector<std::vector<double>> cases = {{0.0, 0.3 * dS}, {0.5 * dS, -0.2 * dS}};
+    for (const auto& g : cases)
+        for (double fm : {1835.0, 2000.0}) {
+            const Scene s = table1(g);
+            const ResponseSpec sp = table1Kick(fm, 40);
+            const ResponseResult pw = run(s, sp, ResponseMethod::Piecewise);
+            const ResponseResult ref = run(s, sp, ResponseMethod::Reference);
+            ASSERT_EQ(pw.status, ResponseStatus::Ok) << pw.message;
+            ASSERT_EQ(ref.status, ResponseStatus::Ok) << ref.message;
+            ASSERT_EQ(pw.method, ResponseMethod::Piecewise);
+            const double de = eventDifference(pw, ref);
+            const double dx = stateDifference(pw, ref);
+            long long perPair[3] = {0, 0, 0};
+            for (const auto& e : pw.events) ++perPair[std::clamp(e.pair, 0, 2)];
+            std::printf("[deviation] g = {%.2f, %.2f} dS, fm %.0f: events pair1 %lld pair2 %lld, event time %.2e T, "
+                        "state %.2e (pw %.3f s, ref %.3f s)\n",
+                        g[0] / dS, g[1] / dS, fm, perPair[1], perPair[2], de, dx, pw.cost.seconds, ref.cost.seconds);
+            EXPECT_EQ(perPair[0], 0);  // the state is per pair
+            EXPECT_GT(perPair[1], 0);
+            EXPECT_GT(perPair[2], 0);
+            EXPECT_LT(de, 1e-8);
+            EXPECT_LT(dx, 1e-7);
+        }
+}
+
+// Every sample is consistent per pair: Gamma_i from delta against g_i and g_i - B, the mesh
+// force equal to sum k_i (delta - offset_i) over the loaded pairs, and contactLoss set exactly
+// when a pair in the mesh is not in drive contact. 300 impacting periods, both methods.
+TEST(SurfaceDeviation, PerPairStatesAndForcesAreConsistent) {
+    const double dS = staticDeflection(table1({}));
+    const Scene s = table1({0.5 * dS, -0.2 * dS});
+    const GearPairModel model(s);
+    const double B = s.load.backlash, tol = 1e-7 * dS;
+    for (ResponseMethod m : kMethods) {
+        ResponseSpec sp = table1Kick(2000.0, m == ResponseMethod::Piecewise ? 300 : 60);
+        sp.samplesPerPeriod = 16;
+        const ResponseResult r = run(s, sp, m);
+        ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
+        long long bad = 0, partial = 0, loss = 0;
+        for (const auto& smp : r.samples) {
+            const double phase = smp.t / r.period - std::floor(smp.t / r.period + 1e-9);
+            const MeshSample ms = sampleMesh(model.waveform(), model.geometry(), model.effectiveMu(), phase);
+            double P = 0;
+            bool anyLoss = false;
+            for (int pair = 1; pair <= 2; ++pair) {
+                const double g = s.mesh.surfaceDeviation[static_cast<std::size_t>(pair - 1)];
+                const int c = smp.contact.at(static_cast<std::size_t>(pair - 1));
+                const double d = smp.delta - g;
+                if (c == 1 && d < -tol) ++bad;
+                if (c == 0 && (d > tol || d < -B - tol)) ++bad;
+                if (c == -1 && d > -B + tol) ++bad;
+                const double k = ms.k.at(static_cast<std::size_t>(pair == 1 ? 1 : 0));  // trailing index
+                if (k > 0) {
+                    if (c == 1) P += k * d;
+                    if (c == -1) P += k * (d + B);
+                    if (c != 1) anyLoss = true;
+                }
+            }
+            if (smp.contact.at(0) != smp.contact.at(1)) ++partial;
+            if (anyLoss != smp.contactLoss) ++bad;
+            if (anyLoss) ++loss;
+            if (std::abs(smp.meshForce - P) > 1e-9 * s.mesh.kMean * dS) ++bad;
+        }
+        std::printf("[deviation] %s: %zu samples, %lld with the pairs in different states, %lld with loss\n",
+                    std::string(responseMethodName(m)).c_str(), r.samples.size(), partial, loss);
+        EXPECT_EQ(bad, 0);
+        EXPECT_GT(partial, 10);
+    }
+}
+
+// Explicit zeros are the paper's case: bit-identical to the empty list.
+TEST(SurfaceDeviation, ExplicitZerosEqualTheDefault) {
+    const ResponseSpec sp = table1Kick(2000.0, 10);
+    for (ResponseMethod m : kMethods) {
+        const ResponseResult a = run(table1({}), sp, m);
+        const ResponseResult b = run(table1({0.0, 0.0}), sp, m);
+        ASSERT_EQ(a.samples.size(), b.samples.size());
+        for (std::size_t k = 0; k < a.samples.size(); ++k) EXPECT_EQ(a.samples[k].x[0], b.samples[k].x[0]);
+        EXPECT_EQ(a.eventCount, b.eventCount);
+    }
+}
+
+}  // namespace
+}  // namespace strutt
