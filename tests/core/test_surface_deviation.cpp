@@ -12,6 +12,7 @@
 #include "strutt/model.h"
 #include "strutt/response.h"
 #include "strutt/scene_io.h"
+#include "strutt/sweep.h"
 #include "response_test_support.h"
 
 namespace strutt {
@@ -209,6 +210,54 @@ TEST(SurfaceDeviation, PerPairStatesAndForcesAreConsistent) {
         EXPECT_EQ(bad, 0);
         EXPECT_GT(partial, 10);
     }
+}
+
+// The sweep runs the same propagator: with unequal deviations its Eq. (55) RMS and its contact-loss
+// fraction (time with a pair in the mesh out of drive contact) agree with the reference sweep,
+// and the relieved pair makes the loss fraction differ from the paper's g = 0.
+TEST(SurfaceDeviation, SweepMatchesReferenceWithUnequalDeviations) {
+    const double dS = staticDeflection(table1({}));
+    SweepSpec sp;
+    sp.fmStart = sp.fmEnd = 2000.0;
+    sp.count = 1;
+    sp.periodsPerSpeed = 60;
+    sp.measurePeriods = 10;
+    const SweepResult flat = runSweep(table1({}), sp);
+    const Scene s = table1({0.5 * dS, -0.2 * dS});
+    const SweepResult pw = runSweep(s, sp);
+    sp.method = ResponseMethod::Reference;
+    const SweepResult ref = runSweep(s, sp);
+    ASSERT_EQ(pw.points.size(), 1u);
+    ASSERT_EQ(ref.points.size(), 1u);
+    const auto& a = pw.points[0];
+    const auto& b = ref.points[0];
+    std::printf("[deviation] sweep 2000 Hz: rms %.8e (piecewise) %.8e (reference), loss %.4f / %.4f (g = 0: %.4f)\n",
+                a.uRms, b.uRms, a.contactLossFraction, b.contactLossFraction, flat.points[0].contactLossFraction);
+    EXPECT_NEAR(a.uRms, b.uRms, 1e-4 * a.uRms);
+    // The loss fraction against 4096 samples per period of the same trajectory: each switch of
+    // the loss indicator misplaces at most one sample interval there, and at most one of the
+    // reference sweep's 128 per period (its left Riemann sum).
+    ResponseSpec rs;
+    rs.fm = 2000.0;
+    rs.periods = sp.periodsPerSpeed;
+    rs.model = ResponseModel::Nonlinear;
+    rs.samplesPerPeriod = 4096;
+    rs.method = ResponseMethod::Piecewise;
+    const ResponseResult r = simulateResponse(s, rs);
+    ASSERT_EQ(r.status, ResponseStatus::Ok);
+    const std::size_t n = r.samples.size(), first = n - 1 - static_cast<std::size_t>(sp.measurePeriods) * 4096;
+    double lossSamples = 0, switches = 0;
+    for (std::size_t k = first; k + 1 < n; ++k) {
+        lossSamples += r.samples[k].contactLoss ? 1 : 0;
+        if (r.samples[k + 1].contactLoss != r.samples[k].contactLoss) ++switches;
+    }
+    const double window = static_cast<double>(n - 1 - first);
+    const double dense = lossSamples / window;
+    std::printf("[deviation] loss fraction %.5f from 4096 samples per period, %.0f switches in the window\n", dense,
+                switches);
+    EXPECT_NEAR(a.contactLossFraction, dense, switches / window);
+    EXPECT_NEAR(b.contactLossFraction, dense, switches / window + switches / (128.0 * sp.measurePeriods));
+    EXPECT_GT(std::abs(a.contactLossFraction - flat.points[0].contactLossFraction), 0.05);
 }
 
 // Explicit zeros are the paper's case: bit-identical to the empty list.

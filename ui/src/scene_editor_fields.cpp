@@ -137,7 +137,7 @@ void SceneEditor::buildFields() {
             tr("Surface deviation %1").arg(g),
             tr("%1 \u2014 tooth surface deviation g_i of tooth pair %2, Eq. (13); g_i > 0 = "
                "material removed (pair i touches when \u03b4 > g_i, on the back side when "
-               "\u03b4 < g_i \u2212 B); used by the nonlinear response (contact loss) only. Pair 1 "
+               "\u03b4 < g_i \u2212 B); used by the response and sweep (linear: a static transmission error), not by stability. Pair 1 "
                "is at the pitch point at phase 0, pair 2 the approaching one behind it, pairs 3 "
                "and 4 ahead of pair 1; any finite value, one per tooth pair the mesh tracks")
                 .arg(g)

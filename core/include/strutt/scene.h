@@ -60,7 +60,9 @@ struct MeshParams {
     /// one (two) base pitches ahead of pair 1. Pair i touches on the drive side when
     /// delta > g_i and on the back side when delta < g_i - B, so g_i > 0 is material removed.
     /// Missing entries are 0; empty (the paper's study) means all g_i = 0. JSON
-    /// mesh.surface_deviation. Used by the nonlinear response only.
+    /// mesh.surface_deviation. Used by the transient response and the sweeps (both models: the
+    /// linear one keeps every pair in drive contact with force k_i (delta - g_i)); the Floquet
+    /// analysis never reads it.
     std::vector<double> surfaceDeviation;
     bool operator==(const MeshParams&) const = default;
 };
