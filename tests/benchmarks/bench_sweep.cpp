@@ -64,6 +64,26 @@ void sweepPiecewise(benchmark::State& state) {
         std::count_if(r.points.begin(), r.points.end(), [](const SweepPoint& p) { return p.contactLossFraction > 0; }));
 }
 
+/// The default setting with unequal tooth surface deviations g = {0.5, -0.2} x static deflection:
+/// the pairs separate one at a time, so sub-steps run other contact combinations with maps built
+/// on first use (docs/response-sweep.md). Counter maps: maps built over the sweep.
+void sweepPiecewiseDeviation(benchmark::State& state) {
+    Scene sc = scene();
+    const double dS = sc.load.torque / sc.pinion.baseRadius / sc.mesh.kMean;
+    sc.mesh.surfaceDeviation = {0.5 * dS, -0.2 * dS};
+    const SweepSpec s = spec(200, 1.0, 1e-13);
+    SweepResult r;
+    for (auto _ : state) {
+        r = runSweep(sc, s);
+        benchmark::DoNotOptimize(r.points.data());
+    }
+    state.counters["maps"] = static_cast<double>(r.cost.maps);
+    state.counters["steps"] = static_cast<double>(r.cost.steps);
+    state.counters["events"] = static_cast<double>(r.cost.events);
+    state.counters["loss_speeds"] = static_cast<double>(
+        std::count_if(r.points.begin(), r.points.end(), [](const SweepPoint& p) { return p.contactLossFraction > 0; }));
+}
+
 /// The reference (ARKODE) path on 4 speeds of the same grid (every 50th).
 void sweepReference(benchmark::State& state) {
     SweepSpec s = spec(4, 1.0, 1e-13);
@@ -81,6 +101,7 @@ void sweepReference(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(sweepPiecewise)->Args({100, 13})->Args({200, 10})->Args({400, 8})->Args({50, 15})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+BENCHMARK(sweepPiecewiseDeviation)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 BENCHMARK(sweepReference)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(1);
 
 BENCHMARK_MAIN();

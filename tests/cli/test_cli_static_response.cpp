@@ -193,6 +193,45 @@ TEST(CliResponse, ContactLossColumnsAreConsistent) {
     EXPECT_GT(summary["events"].get<int>(), 0);
 }
 
+// Unequal surface deviations (--set mesh.surface_deviation): the pairs separate one at a time,
+// every row's c_i follows delta against g_i and g_i - B, and both methods give the same rows.
+TEST(CliResponse, SurfaceDeviationsSplitTheContactStates) {
+    TempDir dir;
+    const double g2 = 1e-6, B = 1e-4;  // Table 1: static deflection ~1.3e-6 m, backlash 1e-4 m
+    std::vector<Csv> runs;
+    for (const std::string method : {"piecewise", "reference"}) {
+        const auto file = dir.path() / (method + ".csv");
+        const json summary = json::parse(
+            runOk({"response", "--preset", "liu-parker-table1", "--set", "mesh.surface_deviation=[0,1e-6]", "--fm",
+                   "1835", "--periods", "30", "--du", "2e-5", "--samples-per-period", "25", "--method", method,
+                   "--csv", file.string()})
+                .out);
+        EXPECT_EQ(summary["status"], "ok");
+        EXPECT_GT(summary["events"].get<int>(), 0);
+        runs.push_back(readCsv(file));
+    }
+    const Csv& csv = runs[0];
+    ASSERT_EQ(csv.column("c1"), 6);
+    ASSERT_EQ(csv.column("c2"), 7);
+    int split = 0;
+    for (std::size_t i = 0; i < csv.rows.size(); ++i) {
+        const auto& r = csv.rows[i];
+        const double d = r[8];
+        const double g[2] = {0.0, g2};
+        for (int p = 0; p < 2; ++p) {
+            const double c = r[static_cast<std::size_t>(6 + p)];
+            const double e = d - g[p];
+            if (c == 1) EXPECT_GE(e, -1e-12) << "row " << i;
+            else if (c == 0) EXPECT_TRUE(e <= 1e-12 && e >= -B - 1e-12) << "row " << i;
+            else EXPECT_LE(e, -B + 1e-12) << "row " << i;
+        }
+        if (r[6] != r[7]) ++split;
+        EXPECT_EQ(r[6], runs[1].rows.at(i)[6]) << "row " << i;
+        EXPECT_EQ(r[7], runs[1].rows.at(i)[7]) << "row " << i;
+    }
+    EXPECT_GT(split, 0);  // rows with pair 1 touching and pair 2 (relieved by g2) not
+}
+
 // ---- --set mesh.stiffness_table=@FILE --------------------------------------------------------
 
 TEST(CliSetTable, CsvAndJsonFilesAreLoadedAndBadOnesNamed) {
