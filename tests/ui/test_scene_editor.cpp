@@ -279,7 +279,7 @@ TEST_F(SceneEditorFixture, SurfaceDeviationsAreOneRowOfTrackedPairs) {
             << tip.toStdString();
         EXPECT_TRUE(tip.contains(QStringLiteral("Eq. (13)"))) << tip.toStdString();
         EXPECT_TRUE(tip.contains(QStringLiteral("g_i > 0 = material removed")));
-        EXPECT_TRUE(tip.contains(QStringLiteral("nonlinear response (contact loss) only")));
+        EXPECT_TRUE(tip.contains(QStringLiteral("used by the response and sweep (linear: a static transmission error), not by stability")));
     }
     EXPECT_TRUE(editor.spinBox(g2)->toolTip().startsWith(QStringLiteral("g\u2082 \u2014")));
     EXPECT_TRUE(editor.spinBox(g1)->isVisibleTo(&editor));

@@ -275,15 +275,27 @@ void ResponseView::paintTime(QPainter& painter, const QRectF& r) const {
     const auto f = detail::paintFrame(painter, r, title, detail::axis(QStringLiteral("time t (%1)").arg(tUnit), false, false, true),
                                       ex, detail::axis(QStringLiteral("%1 (%2)").arg(QString::fromUtf8(signalName(s)), yUnit)), ey);
     QVector<LegendItem> legend;
-    // Contact-state shading: gap (Gamma = 0) and back contact (Gamma = -1).
-    const QColor gap(255, 200, 200, 150), back(255, 225, 150, 170);
-    bool anyGap = false, anyBack = false;
+    // Contact-state shading: no pair touching (gap), back contact, and (unequal surface
+    // deviations g_i) some pair in the mesh out of contact while another still carries the load.
+    const QColor gap(255, 200, 200, 150), back(255, 225, 150, 170), partial(200, 200, 255, 120);
+    bool anyGap = false, anyBack = false, anyPartial = false;
     painter.save();
     painter.setClipRect(f.plot);
     painter.setPen(Qt::NoPen);
     for (std::size_t i = 0; i < samples.size(); ++i) {
-        const int state = samples[i].contact.empty() ? 1 : samples[i].contact.front();
-        if (state == 1) continue;
+        const ResponseSample& smp = samples[i];
+        if (!smp.contactLoss) continue;
+        const bool anyBackPair = std::find(smp.contact.begin(), smp.contact.end(), -1) != smp.contact.end();
+        const int state = smp.meshForce == 0.0 ? 0 : (anyBackPair ? -1 : 2);
+        if (state == 2) {
+            const double ta = i > 0 ? 0.5 * (samples[i - 1].t + smp.t) : smp.t;
+            const double tb = i + 1 < samples.size() ? 0.5 * (smp.t + samples[i + 1].t) : smp.t;
+            const double xa = f.px(ta / ut.factor), xb = f.px(tb / ut.factor);
+            painter.setBrush(partial);
+            painter.drawRect(QRectF(QPointF(xa, f.plot.top()), QPointF(std::max(xb, xa + 0.6 * f.scale), f.plot.bottom())));
+            anyPartial = true;
+            continue;
+        }
         const double ta = i > 0 ? 0.5 * (samples[i - 1].t + samples[i].t) : samples[i].t;
         const double tb = i + 1 < samples.size() ? 0.5 * (samples[i].t + samples[i + 1].t) : samples[i].t;
         const double xa = f.px(ta / ut.factor), xb = f.px(tb / ut.factor);
@@ -307,6 +319,8 @@ void ResponseView::paintTime(QPainter& painter, const QRectF& r) const {
     }
     if (anyGap) legend.push_back({QStringLiteral("contact lost (gap)"), QColor(255, 170, 170), LegendItem::Box});
     if (anyBack) legend.push_back({QStringLiteral("back-side contact"), QColor(255, 205, 110), LegendItem::Box});
+    if (anyPartial)
+        legend.push_back({QStringLiteral("a pair out of contact (surface deviation)"), QColor(170, 170, 255), LegendItem::Box});
     detail::drawLegend(painter, f, legend);
 }
 
