@@ -41,7 +41,9 @@ PiecewisePropagator::PiecewisePropagator(const GearPairModel& model, const Piece
         t0 += seg.h;
     }
     m_s = std::sqrt(acc) > 0 ? std::sqrt(acc) : 1.0;
-    m_ell = std::max({sc.load.backlash, std::abs(F) / sc.mesh.kMean, m_levels.maxAbsDeviation()});
+    // Not max |g_i|: a large deviation only matters where its pair touches (then the state is as
+    // large), and it would coarsen the event band and the forcing scale everywhere else.
+    m_ell = std::max(sc.load.backlash, std::abs(F) / sc.mesh.kMean);
     if (!(m_ell > 0)) m_ell = 1.0;
     m_omegaMax = 0.0;
     for (int n = 0; n < 3; ++n) m_omegaMax = std::max(m_omegaMax, model.modes().omega[static_cast<std::size_t>(n)]);
@@ -66,9 +68,9 @@ void PiecewisePropagator::buildGrid() {
     const double theta = m_set.maxStepNorm;
     // Unequal deviations: a sub-step may run any combination of the pairs, so its length is set
     // by the sum of the pairs' shares (a bound for every combination) and a segment is constant
-    // only when every share is.
+    // only when every share is. Their offsets o_j only scale the affine column, which does not
+    // feed back: the series converges at the rate of the linear part.
     const bool combos = !m_levels.shared();
-    const double oMax = m_levels.maxAbsDeviation() + m_model.scene().load.backlash;
     std::map<std::pair<int, double>, int> constantCache;
     long long total = 0;
     for (std::size_t i = 0; i + 1 < merged.size(); ++i) {
@@ -87,7 +89,6 @@ void PiecewisePropagator::buildGrid() {
             a += Aj.cwiseAbs().rowwise().sum().maxCoeff() * hp;
             hp *= segLen;
         }
-        double fNorm = maxAbs3(m_f);
         if (combos) {
             a = m_Agap.cwiseAbs().rowwise().sum().maxCoeff();
             double shares = 0.0;
@@ -99,9 +100,9 @@ void PiecewisePropagator::buildGrid() {
                 }
             }
             a += shares;
-            fNorm += shares * oMax;
         }
-        const double rho = std::max(m_s, a / m_s + m_Bm.cwiseAbs().rowwise().sum().maxCoeff() + fNorm / (m_s * m_ell));
+        const double rho = std::max(m_s, a / m_s + m_Bm.cwiseAbs().rowwise().sum().maxCoeff() +
+                                             maxAbs3(m_f) / (m_s * m_ell));
         const double hInt = (pb - pa) * m_T;
         const double x = rho * hInt / theta;
         if (!(x < 1e12)) throw std::runtime_error("piecewise response: sub-grid too fine");

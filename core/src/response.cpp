@@ -358,7 +358,7 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     // Length scale for tolerances and the event band.
     double omegaMax = 0.0;
     for (double om : model.modes().omega) omegaMax = std::max(omegaMax, om);
-    double scale = std::max({scene.load.backlash, std::abs(pr.F) / scene.mesh.kMean, levels.maxAbsDeviation()});
+    double scale = std::max(scene.load.backlash, std::abs(pr.F) / scene.mesh.kMean);  // not g_i: see piecewise
     for (int i = 0; i < 5; ++i)
         scale = std::max({scale, std::abs(x0[i]), omegaMax > 0 ? std::abs(v0[i]) / omegaMax : 0.0});
     if (!(scale > 0)) scale = 1.0;
