@@ -115,8 +115,13 @@ void SceneEditor::buildLayout() {
             pinion->rowLabel = rowLabel;
             gear->rowLabel = rowLabel;
             grid->addWidget(rowLabel, row, 0);
-            grid->addWidget(makeSpin(*pinion, group), row, 1);
-            grid->addWidget(makeSpin(*gear, group), row, 2);
+            // Two columns of exact values: no arrow buttons, so that long values (inertias from
+            // eta, bearing stiffnesses from frequencies) fit; the keyboard arrows still step.
+            for (auto [f, column] : {std::pair{pinion, 1}, std::pair{gear, 2}}) {
+                auto* box = makeSpin(*f, group);
+                box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+                grid->addWidget(box, row, column);
+            }
             auto* unit = makeUnit(*pinion, group);
             gear->unitLabel = unit;
             grid->addWidget(unit, row, 3);
