@@ -506,7 +506,6 @@ bool PiecewisePropagator::advancePeriod(const SampleSink& sink) {
     m_eventsThisPeriod = 0;
     for (std::size_t si = 0; si < m_subs.size(); ++si) {
         const Sub& sub = m_subs[si];
-        m_sub = si;
         const double segT0 = m_segStart[static_cast<std::size_t>(sub.seg)];
         for (long long rep = 0; rep < sub.repeat; ++rep) {
             const double tau0 = sub.tau0 + static_cast<double>(rep) * sub.h;

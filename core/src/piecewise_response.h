@@ -179,7 +179,6 @@ private:
     std::vector<MapRef> m_refs;          ///< sub-step x interval
     Vec7 m_w = Vec7::Zero();
     int m_mode = 0;
-    std::size_t m_sub = 0;               ///< sub-step being marched (contactLoss, meshForce)
     double m_t = 0.0;
     long long m_periodIndex = 0;
     ResponseStatus m_status = ResponseStatus::Ok;
