@@ -17,7 +17,9 @@
 #include <QTableWidget>
 #include <QTest>
 #include <QXmlStreamReader>
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <string>
 
@@ -298,6 +300,47 @@ TEST(ResponseView, TransientCsvEqualsDirectSimulation) {
     view.setSignal(ResponseView::Signal::MeshForce);
     EXPECT_EQ(view.signalBox()->currentData().toInt(), static_cast<int>(ResponseView::Signal::MeshForce));
     savePicture(view, QStringLiteral("views-response-table1-force.png"));
+}
+
+// Unequal surface deviations: the view shades the stretches where one pair is out of contact
+// while the other carries the load, in its own colour (white under (200, 200, 255, 120)), and
+// only then; its CSV equals the direct simulation.
+TEST(ResponseView, PartialContactIsShadedWithUnequalDeviations) {
+    Scene scene = presetScene("liu-parker-table1");
+    const double dS = scene.load.torque / scene.pinion.baseRadius / scene.mesh.kMean;
+    auto partialPixels = [](const Scene& sc, double fm, std::size_t& partialSamples) {
+        ResponseView view;
+        QSignalSpy finished(&view, &ResponseView::finished);
+        view.showTransient(sc, fm, 30);
+        EXPECT_TRUE(finished.wait(kTimeoutMs)) << view.message().toStdString();
+        const ResponseResult direct = simulateResponse(sc, view.specFor(sc, fm, 30));
+        EXPECT_EQ(view.csvText(), responseCsv(direct));
+        partialSamples = 0;
+        for (const auto& smp : direct.samples)
+            if (smp.contactLoss && smp.meshForce != 0.0 &&
+                std::find(smp.contact.begin(), smp.contact.end(), -1) == smp.contact.end())
+                ++partialSamples;
+        const QString file = outputPath(QStringLiteral("views-response-partial-%1.png").arg(sc.mesh.surfaceDeviation.empty() ? 0 : 1));
+        EXPECT_TRUE(writeExportPng(file, view, QSize(900, 600), 96));
+        const QImage img(file);
+        long long n = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const QColor c = img.pixelColor(x, y);
+                if (std::abs(c.red() - 229) <= 3 && std::abs(c.green() - 229) <= 3 && c.blue() >= 252) ++n;
+            }
+        return n;
+    };
+    std::size_t flatSamples = 0, devSamples = 0;
+    const long long flat = partialPixels(scene, 2000, flatSamples);
+    scene.mesh.surfaceDeviation = {0.5 * dS, -0.2 * dS};
+    const long long dev = partialPixels(scene, 2000, devSamples);
+    std::printf("[views] partial-contact shading: %lld px (%zu samples) with g_i, %lld px (%zu) without\n", dev,
+                devSamples, flat, flatSamples);
+    EXPECT_EQ(flatSamples, 0u);
+    EXPECT_EQ(flat, 0);
+    EXPECT_GT(devSamples, 10u);
+    EXPECT_GT(dev, 1000);
 }
 
 TEST(ResponseView, GrowthInsideATongueAndStaleGuard) {
