@@ -86,6 +86,12 @@ int ContactLevels::across(int iv, bool down, double band) const {
     return std::max(k, 0);
 }
 
+bool ContactLevels::loss(int iv, const MeshSegment& segment) const {
+    for (std::size_t j = 0; j < segment.pairs.size(); ++j)
+        if (segment.pairs[j].inContact && gamma(iv, static_cast<int>(j)) != 1) return true;
+    return false;
+}
+
 std::vector<int> ContactLevels::contactVector(int iv, int outputPairs) const {
     std::vector<int> c;
     for (int p = 1; p <= outputPairs; ++p) {

@@ -12,6 +12,7 @@
 // drive (0), gap (1), back (2); with B = 0 the two levels merge and there is no gap.
 #include <vector>
 
+#include "strutt/mesh.h"
 #include "strutt/response.h"
 #include "strutt/scene.h"
 
@@ -49,6 +50,8 @@ public:
     /// The interval entered when delta leaves iv downwards (down = true) or upwards, skipping
     /// intervals narrower than 2 band (as classify does).
     [[nodiscard]] int across(int iv, bool down, double band) const;
+    /// Some pair in the mesh on this segment is not in drive contact in interval iv.
+    [[nodiscard]] bool loss(int iv, const MeshSegment& segment) const;
     /// Gamma of the 1-based pair numbers 1 .. min(pairCount, 3) in interval iv (ResponseSample order).
     [[nodiscard]] std::vector<int> contactVector(int iv, int outputPairs) const;
     /// The ContactEvents of a change from interval a to b at time t: one event with pair = 0

@@ -163,7 +163,6 @@ const PiecewisePropagator::MapRef& PiecewisePropagator::ref(std::size_t subIndex
         const int G = seg.pairs[j].inContact ? m_levels.gamma(iv, static_cast<int>(j)) : 0;
         code = 3 * code + (G + 1);
         if (!seg.pairs[j].inContact) continue;
-        if (G != 1) r.loss = true;
         if (G == 0) {
             allTouch = false;
             continue;
@@ -173,6 +172,7 @@ const PiecewisePropagator::MapRef& PiecewisePropagator::ref(std::size_t subIndex
         else if (o != o0) equal = false;
         touching = true;
     }
+    r.loss = m_levels.loss(iv, seg);
     auto cachedMap = [&](int gen) {
         const auto key = std::make_pair(gen, sub.h);
         auto it = m_genMapCache.find(key);
@@ -270,6 +270,7 @@ std::vector<int> PiecewisePropagator::contactVector(int outputPairs) const {
 
 bool PiecewisePropagator::contactLoss() const {
     const double phase = m_t / m_T - std::floor(m_t / m_T + 1e-12);
+    // Same phase rule as meshForce (sampleMesh), so force and loss describe one segment.
     const MeshSample ms = sampleMesh(m_model.waveform(), m_model.geometry(), 0.0, phase);
     for (std::size_t j = 0; j < ms.k.size(); ++j)
         if (ms.k[j] > 0 && m_levels.gamma(m_mode, static_cast<int>(j)) != 1) return true;

@@ -332,21 +332,8 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
     pr.levels = &levels;
     pr.T = T;
 
-    // Initial state.
     double x0[5], v0[5];
-    for (int i = 0; i < 5; ++i) {
-        x0[i] = spec.initialDisplacement[i];
-        v0[i] = spec.initialVelocity[i];
-    }
-    if (spec.initial == InitialKind::StaticPerturbation && pr.F != 0.0) {
-        // Mesh-averaged static solution K-bar x = F (rotational; x1 = x2 = 0).
-        const double kbar = scene.mesh.kMean;
-        const double ys1 = -pr.F / scene.pinion.ky;
-        const double ys2 = pr.F / scene.gear.ky;
-        x0[kFullU] += pr.F / kbar - ys1 + ys2;
-        x0[kFullY1] += ys1;
-        x0[kFullY2] += ys2;
-    }
+    initialState(scene, spec, pr.F, x0, v0);
     const int n = pr.n;
     Sundials sd(2 * n);
     double* Y = N_VGetArrayPointer(sd.y);
@@ -396,8 +383,7 @@ ResponseResult simulateResponse(const Scene& scene, const ResponseSpec& spec) {
         pr.meshForces(t, s, f, r.meshForce);
         const int iv = pr.nonlinear ? pr.mode : 0;
         r.contact = levels.contactVector(iv, out.pairCount);
-        for (std::size_t j = 0; j < pr.segment->pairs.size(); ++j)
-            if (pr.segment->pairs[j].inContact && levels.gamma(iv, static_cast<int>(j)) != 1) r.contactLoss = true;
+        r.contactLoss = levels.loss(iv, *pr.segment);
         pr.segment = held;
         pr.tSegStart = heldStart;
         out.samples.push_back(std::move(r));
