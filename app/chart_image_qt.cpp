@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "chart_image.h"
-#include "strutt/ui/chart_export.h"
-#include "strutt/ui/line_plot.h"
+#include "strutt/ui/stability/chart_export.h"
+#include "strutt/ui/plots/line_plot.h"
 
 namespace strutt::cli {
 namespace {

@@ -15,14 +15,14 @@
 
 #include <memory>
 
-#include "strutt/ui/accuracy_view.h"
-#include "strutt/ui/main_window.h"
-#include "strutt/ui/mesh_view.h"
-#include "strutt/ui/modes_view.h"
-#include "strutt/ui/response_view.h"
-#include "strutt/ui/result_views.h"
-#include "strutt/ui/sweep_view.h"
-#include "strutt/ui/stability_chart_view.h"
+#include "strutt/ui/views/accuracy_view.h"
+#include "strutt/ui/window/main_window.h"
+#include "strutt/ui/views/mesh_view.h"
+#include "strutt/ui/views/modes_view.h"
+#include "strutt/ui/views/response_view.h"
+#include "strutt/ui/window/result_views.h"
+#include "strutt/ui/views/sweep_view.h"
+#include "strutt/ui/stability/stability_chart_view.h"
 
 namespace {
 

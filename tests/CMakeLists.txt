@@ -61,11 +61,13 @@ if(STRUTT_BUILD_BENCHMARKS)
   endif()
 endif()
 
-# The layer order of core/README.md: no include in core/ points up (scripts/check-core-layers).
+# The layer orders of core/README.md and ui/README.md: no include points up (scripts/check-layers).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  add_test(NAME core_layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-core-layers)
+  add_test(NAME core_layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers core)
   set_tests_properties(core_layers PROPERTIES LABELS core)
+  add_test(NAME ui_layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers ui)
+  set_tests_properties(ui_layers PROPERTIES LABELS ui)
   # Every accuracy number quoted in docs/ recomputed (docs/check-docs-numbers.py, ~1 s).
   add_test(NAME docs_numbers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/check-docs-numbers.py
                                      $<TARGET_FILE:strutt_core_tests>)

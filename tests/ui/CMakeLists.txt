@@ -5,21 +5,22 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 
 add_executable(strutt_ui_tests
   test_main.cpp
-  test_chart_render.cpp
-  test_chart_geometry.cpp
-  test_chart_view.cpp
-  test_job_runner.cpp
-  test_main_window.cpp
-  test_scene_editor.cpp
-  test_scene_editor_geometry.cpp
-  test_mesh_view_gears.cpp
-  test_session.cpp
-  test_views.cpp
-  test_result_views.cpp
-  test_trust.cpp
-  test_trust_small.cpp
-  test_layout.cpp
-  test_trust_more.cpp)
+  stability/test_chart_render.cpp
+  stability/test_chart_geometry.cpp
+  stability/test_chart_view.cpp
+  stability/test_job_runner.cpp
+  window/test_main_window.cpp
+  editor/test_scene_editor.cpp
+  editor/test_scene_editor_geometry.cpp
+  views/test_mesh_view_gears.cpp
+  window/test_session.cpp
+  views/test_views.cpp
+  window/test_result_views.cpp
+  window/test_trust.cpp
+  window/test_trust_small.cpp
+  window/test_layout.cpp
+  window/test_trust_more.cpp)
+target_include_directories(strutt_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strutt_ui_tests PRIVATE strutt::ui Qt6::Test GTest::gtest strutt_warnings)
 target_compile_definitions(strutt_ui_tests PRIVATE
   STRUTT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "strutt/stability/chart.h"
-#include "strutt/ui/chart_render_options.h"
+#include "strutt/ui/stability/chart_render_options.h"
 
 namespace strutt::ui::test {
 

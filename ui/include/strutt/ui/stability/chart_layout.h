@@ -1,0 +1,85 @@
+#pragma once
+// Where everything of a stability chart picture goes, in device pixels, and the mapping between
+// pixels and axis coordinates. The renderer paints from a ChartLayout and the view maps mouse
+// positions with the same one, so picture and interaction agree.
+
+#include <QFont>
+#include <QPoint>
+#include <QPointF>
+#include <QRectF>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "strutt/stability/chart.h"
+#include "strutt/ui/stability/chart_color_scale.h"
+#include "strutt/ui/stability/chart_render_options.h"
+
+class QPaintDevice;
+
+namespace strutt::ui {
+
+struct ChartTick {
+    double value = 0.0;
+    double position = 0.0;  ///< pixel x (x axis) or y (y axis, colour bar)
+    QString label;
+    QRectF labelRect;
+};
+
+struct ChartTextBox {
+    QString text;
+    QRectF rect;           ///< device-pixel box (for rotated text: the rotated box)
+    bool rotated = false;  ///< drawn reading bottom to top
+};
+
+struct ChartLayout {
+    QRectF target;
+    QRectF plot;      ///< the heat map, pixel-aligned
+    QRectF colorBar;  ///< the colour strip, pixel-aligned
+    ChartViewRange range;   ///< visible axis range
+    ChartViewRange extent;  ///< the whole chart: outer cell edges
+    ChartColorScale colorScale;
+    double px = 1.0;  ///< one 96-dpi pixel in device pixels (dpi / 96)
+    double tickLength = 5.0;
+    QFont tickFont;
+    QFont labelFont;
+    QFont titleFont;
+    std::vector<ChartTick> xTicks;
+    std::vector<ChartTick> yTicks;
+    std::vector<ChartTick> barTicks;
+    std::vector<double> barMinorTicks;  ///< pixel y positions
+    ChartTextBox title;
+    ChartTextBox xLabel;
+    ChartTextBox yLabel;
+    ChartTextBox barLabel;
+    /// One per overlay, in order; an empty rect when the curve is not visible.
+    std::vector<ChartTextBox> overlayLabels;
+
+    /// device: the paint device whose font metrics to use (null: the default screen metrics).
+    [[nodiscard]] static ChartLayout compute(const QRectF& target, const StabilityChart& chart,
+                                             const ChartRenderOptions& options,
+                                             const QPaintDevice* device = nullptr);
+
+    [[nodiscard]] double toPixelX(double x) const;
+    [[nodiscard]] double toPixelY(double y) const;
+    [[nodiscard]] QPointF toPixel(double x, double y) const { return {toPixelX(x), toPixelY(y)}; }
+    [[nodiscard]] double toAxisX(double px) const;
+    [[nodiscard]] double toAxisY(double py) const;
+    [[nodiscard]] QPointF toAxis(const QPointF& pixel) const {
+        return {toAxisX(pixel.x()), toAxisY(pixel.y())};
+    }
+    /// Pixel y of a colour-bar value (sigma or ln r).
+    [[nodiscard]] double barPosition(double value) const;
+
+    /// Every text box (ticks, labels, title, overlay labels), for overlap checks and masks.
+    [[nodiscard]] std::vector<QRectF> textRects() const;
+};
+
+/// Outer cell edges of the chart (cells are centred on the grid values).
+[[nodiscard]] ChartViewRange chartExtent(const StabilityChart& chart);
+/// Grid spacing of an axis (the whole span for a single value, 1 for a degenerate one).
+[[nodiscard]] double axisSpacing(const ChartAxis& axis);
+/// The cell (ix, iy) whose rectangle contains the axis point, if any.
+[[nodiscard]] std::optional<QPoint> cellIndexAt(const StabilityChart& chart, double x, double y);
+
+}  // namespace strutt::ui
