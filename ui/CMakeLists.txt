@@ -11,6 +11,13 @@ add_library(strutt_ui
   src/editor/scene_editor_geometry.cpp
   src/jobs/qt_concurrent_executor.cpp
   src/plots/chart_ticks.cpp
+  src/plots/decimate.cpp
+  src/plots/plot_axis.cpp
+  src/plots/plot_chart.cpp
+  src/plots/plot_data.cpp
+  src/plots/plot_render.cpp
+  src/plots/plot_style.cpp
+  src/plots/plot_view.cpp
   src/plots/export_dialog.cpp
   src/plots/exportable_view.cpp
   src/plots/line_plot.cpp
@@ -40,6 +47,7 @@ add_library(strutt_ui
   # Listed so that AUTOMOC finds the Q_OBJECT headers outside src/.
   include/strutt/ui/editor/scene_editor.h
   include/strutt/ui/plots/export_dialog.h
+  include/strutt/ui/plots/plot_view.h
   include/strutt/ui/stability/chart_axis_panel.h
   include/strutt/ui/stability/chart_job_runner.h
   include/strutt/ui/stability/stability_chart_view.h

@@ -5,6 +5,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 
 add_executable(strutt_ui_tests
   test_main.cpp
+  plots/test_plot_chart.cpp
   stability/test_chart_render.cpp
   stability/test_chart_geometry.cpp
   stability/test_chart_view.cpp
@@ -20,7 +21,7 @@ add_executable(strutt_ui_tests
   window/test_trust_small.cpp
   window/test_layout.cpp
   window/test_trust_more.cpp)
-target_include_directories(strutt_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(strutt_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui/src)
 target_link_libraries(strutt_ui_tests PRIVATE strutt::ui Qt6::Test GTest::gtest strutt_warnings)
 target_compile_definitions(strutt_ui_tests PRIVATE
   STRUTT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

@@ -156,4 +156,22 @@ QString formatScaleValue(double v) {
     return withMinus(QString::number(v, 'g', 3));
 }
 
+QString formatDecade(int k) {
+    if (k == 0) return QStringLiteral("1");
+    if (k == 1) return QStringLiteral("10");
+    return QStringLiteral("1e%1").arg(k);
+}
+
+TickValues decadeTicks(double lo, double hi, double length, double spacing) {
+    TickValues tv;
+    const int first = static_cast<int>(std::ceil(lo - 1e-9)), last = static_cast<int>(std::floor(hi + 1e-9));
+    const int span = std::max(0, last - first);
+    const int step = std::max(1, static_cast<int>(std::ceil(span / std::max(1.0, length / spacing))));
+    for (int k = first; k <= last; k += step) {
+        tv.values.push_back(std::pow(10.0, k));
+        tv.labels.push_back(formatDecade(k));
+    }
+    return tv;
+}
+
 }  // namespace strutt::ui::detail

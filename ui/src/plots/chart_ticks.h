@@ -19,6 +19,13 @@ struct TickValues {
                                    double gap,
                                    const std::function<double(const QString&)>& labelExtent);
 
+/// Ticks of a log10 axis over [lo, hi] (in decades, i.e. log10 of the values; whole decades
+/// lo..hi): every n-th decade, n the smallest stride that keeps ticks `spacing` pixels apart on
+/// an axis `length` pixels long. Values are the decades' values 10^k, labels formatDecade(k).
+[[nodiscard]] TickValues decadeTicks(double lo, double hi, double length, double spacing);
+/// "1", "10", "1e-5", "1e6".
+[[nodiscard]] QString formatDecade(int k);
+
 struct ScaleTicks {
     std::vector<double> major;  ///< values, ascending
     std::vector<double> minor;  ///< values

@@ -7,54 +7,8 @@
 #include <cmath>
 
 #include "plots/chart_ticks.h"
-#include "strutt/scene/number_text.h"
 
 namespace strutt::ui::detail {
-namespace {
-
-const QColor kPalette[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(255, 127, 14),
-                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(23, 190, 207), QColor(127, 127, 127)};
-
-QString decadeLabel(int k) {
-    if (k == 0) return QStringLiteral("1");
-    if (k == 1) return QStringLiteral("10");
-    return QStringLiteral("1e%1").arg(k);
-}
-
-void rangeFor(const Extent& e, const AxisSpec& spec, double& lo, double& hi) {
-    double a = e.lo, b = e.hi;
-    if (e.empty()) a = spec.log ? 1.0 : 0.0, b = spec.log ? 10.0 : 1.0;
-    if (spec.log) {
-        a = std::log10(a);
-        b = std::log10(b);
-        if (b - a < 1e-9) a -= 0.5, b += 0.5;
-        lo = std::floor(a + 1e-9);
-        hi = std::ceil(b - 1e-9);
-        if (hi <= lo) hi = lo + 1;
-        return;
-    }
-    if (spec.includeZero) a = std::min(a, 0.0), b = std::max(b, 0.0);
-    if (b - a <= 1e-300 || b - a < 1e-12 * std::max(std::abs(a), std::abs(b))) {
-        const double d = a == 0 ? 1.0 : 0.1 * std::abs(a);
-        a -= d;
-        b += d;
-    }
-    const double pad = spec.tight ? 0.0 : 0.04 * (b - a);
-    lo = (spec.includeZero && a == 0.0) ? 0.0 : a - pad;
-    hi = (spec.includeZero && b == 0.0) ? 0.0 : b + pad;
-}
-
-}  // namespace
-
-QString csvNumber(double v) { return QString::fromStdString(shortestNumberText(v)); }
-
-QColor seriesColor(int index) { return kPalette[((index % 8) + 8) % 8]; }
-
-double deviceScale(const QPainter& painter) {
-    const QPaintDevice* device = painter.device();
-    const double dpi = device != nullptr ? device->logicalDpiY() : 96.0;
-    return dpi > 0 ? dpi / 96.0 : 1.0;
-}
 
 QFont plotFont(const QPainter& painter, double relativeSize, bool bold) {
     QFont font = painter.font();
@@ -63,15 +17,6 @@ QFont plotFont(const QPainter& painter, double relativeSize, bool bold) {
     return font;
 }
 
-void Extent::add(double v, bool log) {
-    if (!std::isfinite(v) || (log && !(v > 0))) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-}
-
-void Extent::add(const QVector<double>& values, bool log) {
-    for (double v : values) add(v, log);
-}
 
 bool PlotFrame::okX(double v) const { return std::isfinite(v) && (!logX || v > 0); }
 bool PlotFrame::okY(double v) const { return std::isfinite(v) && (!logY || v > 0); }
@@ -95,8 +40,8 @@ PlotFrame paintFrame(QPainter& p, const QRectF& target, const QString& title, co
     f.scale = deviceScale(p);
     f.logX = x.log;
     f.logY = y.log;
-    rangeFor(xData, x, f.x0, f.x1);
-    rangeFor(yData, y, f.y0, f.y1);
+    axisRange(xData, x, f.x0, f.x1);
+    axisRange(yData, y, f.y0, f.y1);
     const double s = f.scale;
 
     p.save();
@@ -111,17 +56,7 @@ PlotFrame paintFrame(QPainter& p, const QRectF& target, const QString& title, co
     const double top = target.top() + (title.isEmpty() ? 0.8 : 2.0) * h;
     const double bottom = target.bottom() - 3.0 * h;
     const double plotHeight = std::max(10.0, bottom - top);
-    auto logTicks = [&](double lo, double hi, double length, double spacing) {
-        TickValues tv;
-        const int span = static_cast<int>(std::lround(hi - lo));
-        const int step = std::max(1, static_cast<int>(std::ceil(span / std::max(1.0, length / spacing))));
-        for (int k = static_cast<int>(std::lround(lo)); k <= static_cast<int>(std::lround(hi)); k += step) {
-            tv.values.push_back(std::pow(10.0, k));
-            tv.labels.push_back(decadeLabel(k));
-        }
-        return tv;
-    };
-    const TickValues ty = y.log ? logTicks(f.y0, f.y1, plotHeight, 2.5 * h)
+    const TickValues ty = y.log ? decadeTicks(f.y0, f.y1, plotHeight, 2.5 * h)
                                 : niceTicks(f.y0, f.y1, plotHeight, 2.5 * h, 0.6 * h, [&](const QString&) { return h; });
     double labelWidth = fm.horizontalAdvance(QStringLiteral("0.0"));
     for (const QString& l : ty.labels) labelWidth = std::max(labelWidth, fm.horizontalAdvance(l));
@@ -135,7 +70,7 @@ PlotFrame paintFrame(QPainter& p, const QRectF& target, const QString& title, co
             tx.labels.push_back(x.categories[i]);
         }
     } else {
-        tx = x.log ? logTicks(f.x0, f.x1, f.plot.width(), 60 * s)
+        tx = x.log ? decadeTicks(f.x0, f.x1, f.plot.width(), 60 * s)
                    : niceTicks(f.x0, f.x1, f.plot.width(), 50 * s, 10 * s,
                                [&](const QString& l) { return fm.horizontalAdvance(l); });
     }
@@ -297,12 +232,5 @@ void paintMessage(QPainter& p, const QRectF& target, const QString& text) {
     p.restore();
 }
 
-UnitScale unitScale(double maxAbs) {
-    static const char* const prefixes[] = {"n", "µ", "m", "", "k", "M", "G"};
-    if (!(maxAbs > 0) || !std::isfinite(maxAbs)) return {};
-    int k = static_cast<int>(std::floor(std::log10(maxAbs) / 3.0 + 1e-9));
-    k = std::clamp(k, -3, 3);
-    return {std::pow(1000.0, k), QString::fromUtf8(prefixes[k + 3])};
-}
 
 }  // namespace strutt::ui::detail

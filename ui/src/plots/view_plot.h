@@ -15,44 +15,16 @@
 #include <string>
 #include <utility>
 
+#include "plots/plot_data.h"
+#include "plots/plot_render.h"
+#include "plots/plot_style.h"
+
 namespace strutt::ui::detail {
 
-/// Shortest round-trip decimal ('.' separator, locale independent; "nan", "inf", "-inf"), the
-/// same numbers strutt-cli writes.
-[[nodiscard]] QString csvNumber(double v);
 
-[[nodiscard]] QColor seriesColor(int index);
-/// Device scale: logical DPI / 96 (1 on a normal screen, 2 for a 192-dpi PNG).
-[[nodiscard]] double deviceScale(const QPainter& painter);
 /// The views' text font (9 pt on the painter's device), optionally bold / scaled.
 [[nodiscard]] QFont plotFont(const QPainter& painter, double relativeSize = 1.0, bool bold = false);
 
-/// Running min/max of the data shown on one axis.
-struct Extent {
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -std::numeric_limits<double>::infinity();
-    void add(double v, bool log = false);
-    void add(const QVector<double>& values, bool log = false);
-    [[nodiscard]] bool empty() const { return !(lo <= hi); }
-};
-
-struct AxisSpec {
-    QString label;  ///< with units, e.g. "time t (s)"
-    bool log = false;
-    bool includeZero = false;  ///< linear axes: widen the range to contain 0
-    bool tight = false;        ///< linear axes: no 4 % padding
-    /// x axis only: category names at x = 1, 2, ... instead of numeric ticks.
-    QVector<QString> categories;
-};
-
-[[nodiscard]] inline AxisSpec axis(QString label, bool log = false, bool includeZero = false, bool tight = false) {
-    AxisSpec a;
-    a.label = std::move(label);
-    a.log = log;
-    a.includeZero = includeZero;
-    a.tight = tight;
-    return a;
-}
 
 /// A laid-out plot: map() converts data to device coordinates inside target.
 struct PlotFrame {
@@ -85,12 +57,6 @@ PlotFrame paintFrame(QPainter& painter, const QRectF& target, const QString& tit
 void drawCurve(QPainter& painter, const PlotFrame& frame, const QVector<double>& x, const QVector<double>& y,
                const QPen& pen, double markerRadius = 0.0);
 
-struct LegendItem {
-    enum Kind { Line, Dashed, Box, Marker, Text };
-    QString text;
-    QColor color;
-    Kind kind = Line;
-};
 /// A boxed legend in the plot corner that hides the fewest drawn points (ties: top right, or
 /// top left when preferLeft).
 void drawLegend(QPainter& painter, const PlotFrame& frame, const QVector<LegendItem>& items, bool preferLeft = false);
@@ -98,12 +64,5 @@ void drawLegend(QPainter& painter, const PlotFrame& frame, const QVector<LegendI
 /// Centred grey text for "no result yet" / errors.
 void paintMessage(QPainter& painter, const QRectF& target, const QString& text);
 
-/// Engineering scale for an axis: the power of 1000 that brings maxAbs into [1, 1000), its SI
-/// prefix ("µ", "m", "", "k", "M", "G") and factor (value / factor is shown).
-struct UnitScale {
-    double factor = 1.0;
-    QString prefix;
-};
-[[nodiscard]] UnitScale unitScale(double maxAbs);
 
 }  // namespace strutt::ui::detail
