@@ -1,6 +1,6 @@
 // strutt-cli chart images through strutt_ui (offscreen), so the CLI and the GUI draw the same
 // picture.
-#include <QGuiApplication>
+#include <QApplication>
 #include <memory>
 
 #include "chart_image.h"
@@ -24,13 +24,15 @@ QString axisLabel(const ChartAxis& a, const Scene& scene) {
     return QString::fromStdString(a.name);
 }
 
+/// A QApplication, not a QGuiApplication: a QChart under QGuiApplication segfaults (QT-CHARTS.md
+/// §2); offscreen it needs no display.
 void ensureGuiApplication() {
     if (QCoreApplication::instance() != nullptr) return;
     if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
     static int argc = 1;
     static char name[] = "strutt-cli";
     static char* argv[] = {name, nullptr};
-    static std::unique_ptr<QGuiApplication> app = std::make_unique<QGuiApplication>(argc, argv);
+    static std::unique_ptr<QApplication> app = std::make_unique<QApplication>(argc, argv);
 }
 
 }  // namespace
