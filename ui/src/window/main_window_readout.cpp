@@ -1,10 +1,14 @@
 // MainWindow: the hover read-out of the stability chart and the click at the same point
 // (issue #13: the numbers on screen agree with each other and with `strutt-cli floquet`).
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <exception>
+#include <optional>
 
 #include "strutt/floquet/floquet.h"
 #include "strutt/model/model.h"
+#include "strutt/stability/boundary_search.h"
 #include "strutt/scene/scene_paths.h"
 #include "strutt/ui/stability/chart_axis_panel.h"
 #include "strutt/ui/window/main_window.h"
@@ -17,6 +21,22 @@ namespace {
 
 /// Significant digits of the hover read-out's coordinates (the point it reports).
 constexpr int kReadoutDigits = 5;
+
+/// Crossings of the horizontal line y = ys with the chart's boundary polylines (the boundaries
+/// are located to --boundary-tol of the axis span, far finer than a cell).
+std::vector<double> boundaryCrossings(const StabilityChart& chart, double ys) {
+    std::vector<double> out;
+    for (const Polyline& line : chart.boundaries) {
+        const std::size_t n = std::min(line.x.size(), line.y.size());
+        for (std::size_t i = 1; i < n + (line.closed ? 1 : 0); ++i) {
+            const std::size_t a = i - 1, b = i % n;
+            const double ya = line.y[a], yb = line.y[b];
+            if (!((ya - ys) * (yb - ys) <= 0.0) || ya == yb) continue;
+            out.push_back(line.x[a] + (line.x[b] - line.x[a]) * (ys - ya) / (yb - ya));
+        }
+    }
+    return out;
+}
 
 QString verdictText(Verdict verdict) {
     const auto name = verdictName(verdict);
@@ -112,8 +132,81 @@ void MainWindow::onCellHovered(double x, double y, const strutt::ChartCell& /*ce
             break;
         }
     }
+    text += operatingPointText(point);
     m_statusLabel->setText(text);
     m_statusLabel->setToolTip(text);
+}
+
+QString MainWindow::operatingPointText(const ReadoutPoint& point) const {
+    // Issue #13: how far the point is from the nearest stability boundary along f_m, and the
+    // pinion speed, torque and power there (SI scenes; fm = z1 n1 / 60, P = T1 * 2 pi n1 / 60).
+    const StabilityChart& chart = m_stability->chart();
+    QString text;
+    const bool fmOnX = chart.x.isFm(), fmOnY = chart.y.isFm();
+    if (!fmOnX && !fmOnY) return text;
+    const double fm = fmOnX ? point.x : point.y;
+    const double other = fmOnX ? point.y : point.x;
+    std::vector<double> crossings;
+    if (fmOnX) {
+        crossings = boundaryCrossings(chart, other);
+    } else {
+        StabilityChart swapped;
+        for (const Polyline& line : chart.boundaries) swapped.boundaries.push_back({line.y, line.x, line.closed});
+        crossings = boundaryCrossings(swapped, other);
+    }
+    const FrequencyUnit unit = axisPanel()->frequencyUnit();
+    const double factor = frequencyFactor(unit, m_shownScene);
+    if (!crossings.empty() && fm > 0.0) {
+        const double guess = *std::min_element(crossings.begin(), crossings.end(), [fm](double a, double b) {
+            return std::abs(a - fm) < std::abs(b - fm);
+        });
+        // The polylines join crossings of neighbouring grid rows by straight lines, so between
+        // rows the boundary is located on the hovered line itself: march from the hovered side
+        // (at most one cell before the guess) to one cell past it in quarter cells, then locate
+        // the first verdict change to 1e-9 of its bracket (core locateBoundary; ~15 evaluations,
+        // a few ms).
+        const ChartAxis& fmAxis = fmOnX ? chart.x : chart.y;
+        const double cell = (fmAxis.max - fmAxis.min) / std::max(1, fmAxis.count - 1);
+        const double s = guess >= fm ? 1.0 : -1.0;
+        const Scene at = sceneAtPoint(point).first;
+        const auto evalAt = [&at](double f) {
+            return evaluateCell([&at, f] { return periodicSystem(at, f); }, FloquetSettings{});
+        };
+        std::optional<BoundaryPoint> located;
+        double a = std::abs(guess - fm) > cell ? guess - s * cell : fm;
+        bool unstableA = evalAt(a).verdict == Verdict::Unstable;
+        for (int k = 1; k <= 16 && !located; ++k) {
+            const double b = a + s * 0.25 * cell;
+            if (!(b > 0.0)) break;
+            const bool unstableB = evalAt(b).verdict == Verdict::Unstable;
+            if (unstableB != unstableA) located = locateBoundary(evalAt, a, b, 1e-9);
+            a = b;
+            unstableA = unstableB;
+            if (s * (a - guess) >= cell) break;
+        }
+        const double nearest = located ? located->value : guess;
+        const QString unitName = unit == FrequencyUnit::Rpm ? tr(" rpm")
+                                 : m_shownScene.units == Units::SI ? tr(" Hz") : QString();
+        text += tr("; nearest boundary along f_m %1 %2%3 (%4%5 %)")
+                    .arg(located ? QStringLiteral("at") : QStringLiteral("\u2248"),
+                         QString::number(nearest * factor, 'g', kReadoutDigits), unitName,
+                         nearest >= fm ? QStringLiteral("+") : QStringLiteral("\u2212"))
+                    .arg(QString::number(std::abs(nearest - fm) / fm * 100.0, 'f', 2));
+    }
+    if (m_shownScene.units == Units::SI && m_shownScene.pinion.teeth > 0 && fm > 0.0) {
+        const double rpm = 60.0 * fm / m_shownScene.pinion.teeth;
+        if (unit == FrequencyUnit::Rpm)
+            text += tr("; f_m = %1 Hz").arg(QString::number(fm, 'g', kReadoutDigits));
+        else
+            text += tr("; n1 = %1 rpm").arg(QString::number(rpm, 'g', kReadoutDigits));
+        if (m_shownScene.load.torque > 0.0) {
+            const double power = m_shownScene.load.torque * 2.0 * std::acos(-1.0) * rpm / 60.0;
+            text += tr(", T1 = %1 N\u00b7m, P = %2 kW")
+                        .arg(QString::number(m_shownScene.load.torque, 'g', kReadoutDigits),
+                             QString::number(power / 1e3, 'g', 4));
+        }
+    }
+    return text;
 }
 
 void MainWindow::onPointClicked(double x, double y) {

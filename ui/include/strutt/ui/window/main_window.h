@@ -107,6 +107,8 @@ public:
         QString xText, yText;     ///< "f_m = 11.393 Hz", "mesh.epsilon = 0.19834"
     };
     [[nodiscard]] ReadoutPoint readoutPoint(double x, double y) const;
+    /// "; nearest boundary along f_m at … (+x %); n1 = … rpm, T1 = … N·m, P = … kW" for the read-out.
+    [[nodiscard]] QString operatingPointText(const ReadoutPoint& point) const;
     /// The scene and fm at a read-out point (the axis values applied to the scene shown).
     [[nodiscard]] std::pair<strutt::Scene, double> sceneAtPoint(const ReadoutPoint& point) const;
 
