@@ -21,6 +21,7 @@
 #include "strutt/ui/views/modes_view.h"
 #include "strutt/ui/views/response_view.h"
 #include "strutt/ui/window/result_views.h"
+#include "strutt/ui/views/study_view.h"
 #include "strutt/ui/views/sweep_view.h"
 #include "strutt/ui/stability/stability_chart_view.h"
 
@@ -267,9 +268,10 @@ int main(int argc, char** argv) {
                         : tab == QLatin1String("mesh")   ? static_cast<QObject*>(views->mesh())
                         : tab == QLatin1String("modes")  ? static_cast<QObject*>(views->modes())
                         : tab == QLatin1String("accuracy") ? static_cast<QObject*>(views->accuracy())
+                        : tab == QLatin1String("study")    ? static_cast<QObject*>(views->study())
                                                            : nullptr;
         if (view == nullptr && tab != QLatin1String("stability")) {
-            std::fprintf(stderr, "strutt: --tab %s: must be one of stability, response, sweep, mesh, modes, accuracy\n",
+            std::fprintf(stderr, "strutt: --tab %s: must be one of stability, response, sweep, mesh, modes, accuracy, study\n",
                          qPrintable(tab));
             return 2;
         }
@@ -279,8 +281,15 @@ int main(int argc, char** argv) {
             QObject::connect(views->sweep(), &strutt::ui::SweepView::finished, &app, shoot);
         else if (view == views->accuracy())
             QObject::connect(views->accuracy(), &strutt::ui::AccuracyView::finished, &app, shoot);
+        else if (view == views->study())
+            QObject::connect(views->study(), &strutt::ui::StudyView::resultChanged, &app, shoot);
         QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, views, view, shoot] {
             if (view == nullptr) return shoot();
+            if (view == views->study()) {  // the Study tab's default study of the scene
+                window.tabs()->setCurrentWidget(views->tabOf(view));
+                if (!views->study()->run()) QApplication::exit(1);
+                return;
+            }
             window.tabs()->setCurrentWidget(views->tabOf(view));
             views->run(view);
             if (view == views->mesh() || view == views->modes()) shoot();  // synchronous

@@ -37,6 +37,8 @@ add_library(strutt_ui
   src/views/mesh_view_gears.cpp
   src/views/modes_view.cpp
   src/views/response_view.cpp
+  src/views/study_view.cpp
+  src/views/study_view_plot.cpp
   src/views/sweep_view.cpp
   src/window/help_dialogs.cpp
   src/window/main_window.cpp
@@ -56,6 +58,7 @@ add_library(strutt_ui
   include/strutt/ui/views/mesh_view.h
   include/strutt/ui/views/modes_view.h
   include/strutt/ui/views/response_view.h
+  include/strutt/ui/views/study_view.h
   include/strutt/ui/views/sweep_view.h
   include/strutt/ui/window/main_window.h
   include/strutt/ui/window/result_views.h)

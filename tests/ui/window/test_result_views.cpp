@@ -24,6 +24,7 @@
 #include "strutt/ui/views/mesh_view.h"
 #include "strutt/ui/views/modes_view.h"
 #include "strutt/ui/views/response_view.h"
+#include "strutt/ui/views/study_view.h"
 #include "strutt/ui/window/result_views.h"
 #include "strutt/ui/editor/scene_editor.h"
 #include "strutt/ui/views/sweep_view.h"
@@ -49,9 +50,9 @@ struct ResultViewsFixture : ::testing::Test {
 TEST_F(ResultViewsFixture, EveryResultTabIsAnExportableTabOfTheWindow) {
     QStringList titles;
     for (int i = 0; i < window.tabs()->count(); ++i) titles << window.tabs()->tabText(i);
-    EXPECT_EQ(titles, (QStringList{"Stability", "Response", "Sweep", "Mesh", "Modes", "Accuracy"}));
+    EXPECT_EQ(titles, (QStringList{"Stability", "Response", "Sweep", "Mesh", "Modes", "Accuracy", "Study"}));
     for (QObject* v : std::initializer_list<QObject*>{views->response(), views->sweep(), views->mesh(),
-                                                      views->modes(), views->accuracy()}) {
+                                                      views->modes(), views->accuracy(), views->study()}) {
         QWidget* tab = views->tabOf(v);
         ASSERT_NE(tab, nullptr);
         EXPECT_TRUE(window.resultViews().contains(tab));

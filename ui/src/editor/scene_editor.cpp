@@ -543,6 +543,12 @@ bool SceneEditor::editField(const QString& path, double value, int mergeId) {
     return true;
 }
 
+bool SceneEditor::editScene(const strutt::Scene& scene, const QString& text) {
+    if (!validate(scene).empty()) return false;
+    pushScene(scene, text, QStringLiteral("scene"), 0);
+    return true;
+}
+
 bool SceneEditor::editEffect(const QString& path, bool on) {
     for (const auto& e : m_effects) {
         if (e.path != path) continue;

@@ -17,7 +17,14 @@ namespace strutt::ui::detail {
 class PlotLegendItem : public QGraphicsItem {
 public:
     explicit PlotLegendItem(PlotChart* chart) : QGraphicsItem(chart), m_chart(chart) { setZValue(5.5); }
-    QRectF boundingRect() const override { return m_chart->plotArea(); }
+    QRectF boundingRect() const override { return m_outside ? m_chart->rect() : m_chart->plotArea(); }
+    /// Width of the box for items (text elided to maxText).
+    static double boxWidth(const QVector<LegendItem>& items, double maxText) {
+        const QFontMetricsF fm(plotFont(kPlotLegendPt));
+        double width = 0;
+        for (const auto& item : items) width = std::max(width, fm.horizontalAdvance(item.text));
+        return std::min(width, maxText) + 36;
+    }
     QRectF box() const {
         const auto& items = m_chart->legendItems();
         if (items.isEmpty()) return {};
@@ -28,6 +35,11 @@ public:
         for (const auto& item : items) width = std::max(width, fm.horizontalAdvance(item.text));
         width = std::min(width, std::max(20.0, plot.width() - 52));  // elided in narrow plots
         const double bw = width + 36, bh = items.size() * row + 6;
+        if (m_outside) {  // beside the plot, in the right margin that setLegendItems made
+            width = std::min(width, std::max(20.0, m_chart->rect().right() - plot.right() - 54));
+            m_textWidth = width;
+            return QRectF(plot.right() + 12, plot.top(), width + 36, bh);
+        }
         const double xl = plot.left() + 8, xr = plot.right() - bw - 8, yt = plot.top() + 8, yb = plot.bottom() - bh - 8;
         const QPointF corners[] = {m_left ? QPointF(xl, yt) : QPointF(xr, yt), m_left ? QPointF(xr, yt) : QPointF(xl, yt),
                                    m_left ? QPointF(xl, yb) : QPointF(xr, yb), m_left ? QPointF(xr, yb) : QPointF(xl, yb)};
@@ -83,6 +95,7 @@ public:
         p->restore();
     }
     void setPreferLeft(bool left) { m_left = left; }
+    void setOutside(bool outside) { m_outside = outside; }
     void refresh() {
         prepareGeometryChange();
         update();
@@ -91,6 +104,7 @@ public:
 private:
     PlotChart* m_chart;
     bool m_left = false;
+    bool m_outside = false;
     mutable double m_textWidth = 0;
 };
 
@@ -315,6 +329,16 @@ void PlotChart::setLegendItems(const QVector<LegendItem>& items, bool preferLeft
     }
 }
 
+void PlotChart::setLegendOutside(const QVector<LegendItem>& items, double maxTextWidth) {
+    m_legendItems = items;
+    if (m_legend == nullptr) return;
+    m_legend->setOutside(true);
+    QMargins m = margins();
+    m.setRight(m.right() + static_cast<int>(std::ceil(PlotLegendItem::boxWidth(items, maxTextWidth) + 16)));
+    setMargins(m);
+    m_legend->refresh();
+}
+
 QRectF PlotChart::legendRect() const { return m_legend != nullptr ? m_legend->box() : QRectF(); }
 
 QPointF PlotChart::toPixel(double x, double y) const {
@@ -342,16 +366,24 @@ void PlotChart::zoomAbout(QPointF scenePoint, double factor, bool zoomX, bool zo
 }
 
 std::vector<QPointF> PlotChart::drawnPixels(std::size_t limit) const {
+    // Every point of every line and scatter series (markers too: the legend must not hide a
+    // design of a scatter plot), at most about `limit` of them.
     std::vector<QPointF> out;
     if (isMessage()) return out;
+    std::vector<const QXYSeries*> all;
     std::size_t total = 0;
-    for (const Curve& c : m_curves) total += c.series.isNull() ? 0 : static_cast<std::size_t>(c.series->count());
+    for (QAbstractSeries* s : series()) {
+        const auto* xy = qobject_cast<const QXYSeries*>(s);
+        if (xy == nullptr || xy == m_anchor) continue;
+        all.push_back(xy);
+        total += static_cast<std::size_t>(xy->count());
+    }
     const std::size_t stride = std::max<std::size_t>(1, total / std::max<std::size_t>(1, limit));
-    for (const Curve& c : m_curves) {
-        if (c.series.isNull()) continue;
-        const auto points = c.series->points();
+    auto* self = const_cast<PlotChart*>(this);
+    for (const QXYSeries* xy : all) {
+        const auto points = xy->points();
         for (qsizetype i = 0; i < points.size(); i += static_cast<qsizetype>(stride))
-            if (std::isfinite(points[i].y())) out.push_back(const_cast<PlotChart*>(this)->mapToPosition(points[i], m_anchor));
+            if (std::isfinite(points[i].y())) out.push_back(self->mapToPosition(points[i], m_anchor));
     }
     return out;
 }

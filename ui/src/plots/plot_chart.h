@@ -66,6 +66,9 @@ public:
     /// The boxed legend, in the plot corner that hides the fewest drawn points (ties: top right,
     /// or top left when preferLeft).
     void setLegendItems(const QVector<LegendItem>& items, bool preferLeft = false);
+    /// The boxed legend beside the plot, in a right margin made for it (scatter plots whose
+    /// points fill every corner); entries elided to maxTextWidth pixels.
+    void setLegendOutside(const QVector<LegendItem>& items, double maxTextWidth = 260);
     [[nodiscard]] const QVector<LegendItem>& legendItems() const { return m_legendItems; }
     /// The legend's box in scene pixels (empty without a legend), for tests.
     [[nodiscard]] QRectF legendRect() const;

@@ -19,11 +19,13 @@
 #include "strutt/response/sweep.h"
 #include "strutt/ui/views/accuracy_view.h"
 #include "strutt/ui/plots/exportable_view.h"
+#include "strutt/ui/editor/scene_editor.h"
 #include "strutt/ui/window/main_window.h"
 #include "strutt/ui/views/mesh_view.h"
 #include "strutt/ui/views/modes_view.h"
 #include "strutt/ui/views/response_view.h"
 #include "strutt/ui/stability/stability_tab.h"
+#include "strutt/ui/views/study_view.h"
 #include "strutt/ui/views/sweep_view.h"
 #include "editor/field_guard.h"
 #include "editor/number_spin_box.h"
@@ -178,6 +180,17 @@ ResultViews::ResultViews(MainWindow* window) : QObject(window), m_window(window)
     accuracy->controls()->addWidget(runAccuracy);
     accuracy->controls()->addStretch(1);
 
+    // The Study tab runs on its own Run button and keeps its result across edits (a chosen
+    // design is loaded into the editor as one undoable edit), so it is not a stale-tracked tab.
+    m_study = new StudyView;
+    auto* studyPanel = new ViewPanel(m_study, m_study, tabs);
+    if (auto* empty = studyPanel->findChild<QScrollArea*>(QStringLiteral("controlsScroll"))) empty->hide();  // own rows
+    window->addResultView(studyPanel, tr("Study"));
+    m_studyPanel = studyPanel;
+    connect(m_study, &StudyView::designChosen, this, [this](const Scene& scene, long long design) {
+        m_window->sceneEditor()->editScene(scene, tr("Load study design %1").arg(design));
+    });
+
     connect(runResponse, &QPushButton::clicked, this, [this] { run(m_response); });
     connect(runSweep, &QPushButton::clicked, this, [this] { run(m_sweep); });
     connect(runAccuracy, &QPushButton::clicked, this, [this] { run(m_accuracy); });
@@ -192,6 +205,7 @@ ResultViews::ResultViews(MainWindow* window) : QObject(window), m_window(window)
         t.panel->fitControls();
     }
     m_scene = window->scene();
+    m_study->setScene(m_scene);
     resetDefaults(m_scene);
 }
 
@@ -208,6 +222,7 @@ const ResultViews::Tab* ResultViews::find(const QObject* view) const {
 }
 
 QWidget* ResultViews::tabOf(const QObject* view) const {
+    if (view == m_study && m_study != nullptr) return m_studyPanel;
     const Tab* t = find(view);
     return t ? t->panel : nullptr;
 }
@@ -266,6 +281,7 @@ void ResultViews::updateSpeedLabels() {
 
 void ResultViews::onSceneChanged(const Scene& scene) {
     m_scene = scene;
+    m_study->setScene(scene);
     resetDefaults(scene);
     updatePointNote();
     updateSpeedLabels();

@@ -82,6 +82,9 @@ public:
     /// accepted. mergeId != 0: merges with the previous command of the same field and id (one
     /// slider drag).
     bool editField(const QString& path, double value, int mergeId = 0);
+    /// Replaces the whole scene as one undo command named text (a design chosen in a study);
+    /// false, with nothing changed, when the scene is invalid.
+    bool editScene(const strutt::Scene& scene, const QString& text);
     /// Switches an effect (undo command).
     bool editEffect(const QString& path, bool on);
     /// Sets the bending form (undo command).

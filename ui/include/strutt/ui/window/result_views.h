@@ -29,6 +29,7 @@ class AccuracyView;
 class MainWindow;
 class MeshView;
 class ModesView;
+class StudyView;
 class ResponseView;
 class SweepView;
 class ViewPanel;
@@ -43,6 +44,7 @@ public:
 
     [[nodiscard]] MeshView* mesh() const { return m_mesh; }
     [[nodiscard]] ModesView* modes() const { return m_modes; }
+    [[nodiscard]] StudyView* study() const { return m_study; }
     [[nodiscard]] ResponseView* response() const { return m_response; }
     [[nodiscard]] SweepView* sweep() const { return m_sweep; }
     [[nodiscard]] AccuracyView* accuracy() const { return m_accuracy; }
@@ -90,6 +92,8 @@ private:
     MainWindow* m_window = nullptr;
     MeshView* m_mesh = nullptr;
     ModesView* m_modes = nullptr;
+    StudyView* m_study = nullptr;
+    QWidget* m_studyPanel = nullptr;
     ResponseView* m_response = nullptr;
     SweepView* m_sweep = nullptr;
     AccuracyView* m_accuracy = nullptr;

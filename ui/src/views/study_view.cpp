@@ -1,0 +1,422 @@
+#include "strutt/ui/views/study_view.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFutureWatcher>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSpinBox>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+#include <cmath>
+#include <limits>
+
+#include "plots/plot_chart.h"
+#include "plots/plot_render.h"
+#include "strutt/scene/scene_paths.h"
+#include "strutt/ui/jobs/qt_concurrent_executor.h"
+#include "strutt/ui/plots/plot_view.h"
+#include "strutt/ui/stability/chart_axis_panel.h"
+#include "strutt/ui/stability/chart_defaults.h"
+
+namespace strutt::ui {
+namespace {
+
+constexpr StudyMetric kMetrics[] = {StudyMetric::UnstableFraction, StudyMetric::Margin, StudyMetric::MaxSigma,
+                                    StudyMetric::MaxURms, StudyMetric::ContactLossFraction};
+const char* const kMetricTitles[] = {"unstable fraction", "margin", "max σ", "max u_rms", "contact loss"};
+const char* const kMetricTips[] = {
+    "fraction of the f_m range that is unstable (Floquet grid with located edges)",
+    "distance of the operating f_m to the nearest unstable interval (0 inside one)",
+    "largest Floquet exponent on the f_m grid",
+    "largest RMS dynamic transmission error of nonlinear speed sweeps up and down (~0.5 s per design)",
+    "largest contact-loss time fraction of nonlinear speed sweeps up and down (~0.5 s per design)"};
+const char* const kNone = "(none)";
+
+QDoubleSpinBox* numberBox(QWidget* parent, double lo, double hi, int decimals, const QString& tip) {
+    auto* box = new QDoubleSpinBox(parent);
+    box->setRange(lo, hi);
+    box->setDecimals(decimals);
+    box->setKeyboardTracking(false);
+    box->setToolTip(tip);
+    box->setMaximumWidth(110);
+    return box;
+}
+
+QSpinBox* countBox(QWidget* parent, int lo, int hi, int value, const QString& tip) {
+    auto* box = new QSpinBox(parent);
+    box->setRange(lo, hi);
+    box->setValue(value);
+    box->setKeyboardTracking(false);
+    box->setToolTip(tip);
+    return box;
+}
+
+}  // namespace
+
+StudyView::StudyView(QWidget* parent) : QWidget(parent) {
+    buildControls();
+    m_plot->setPlotChart(new detail::PlotChart(tr("Choose what to vary and press Run")));
+}
+
+StudyView::~StudyView() { cancel(); }
+
+void StudyView::buildControls() {
+    // The control rows scroll sideways in narrow windows (the tab fits 900 x 600, issue #13).
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    auto* controls = new QWidget;
+    auto* layout = new QVBoxLayout(controls);
+    layout->setContentsMargins(4, 4, 4, 4);
+    auto* grid = new QGridLayout;
+    const QString rowTip = tr("a scene field varied over a full-factorial grid (count values from min to max)");
+    for (int i = 0; i < 2; ++i) {
+        Axis& a = m_axes[i];
+        a.path = new QComboBox(this);
+        a.path->setObjectName(QStringLiteral("studyPath%1").arg(i));
+        a.path->setToolTip(rowTip);
+        a.min = numberBox(this, -1e12, 1e12, 4, tr("lowest value"));
+        a.max = numberBox(this, -1e12, 1e12, 4, tr("highest value"));
+        a.count = countBox(this, 1, 1000, i == 0 ? 8 : 6, tr("values on this axis"));
+        grid->addWidget(new QLabel(i == 0 ? tr("Vary") : tr("and"), this), i, 0);
+        grid->addWidget(a.path, i, 1);
+        grid->addWidget(new QLabel(tr("from"), this), i, 2);
+        grid->addWidget(a.min, i, 3);
+        grid->addWidget(new QLabel(tr("to"), this), i, 4);
+        grid->addWidget(a.max, i, 5);
+        grid->addWidget(new QLabel(tr("values"), this), i, 6);
+        grid->addWidget(a.count, i, 7);
+        connect(a.path, &QComboBox::currentTextChanged, this, [this, i] { resetRange(m_axes[i]); });
+    }
+    m_fmMin = numberBox(this, 1e-9, 1e12, 4, tr("lowest mesh frequency of the operating range"));
+    m_fmMax = numberBox(this, 1e-9, 1e12, 4, tr("highest mesh frequency of the operating range"));
+    m_fmCount = countBox(this, 2, 100000, 61, tr("Floquet grid points (and sweep speeds) along f_m"));
+    m_operatingFm = numberBox(this, 0, 1e12, 4, tr("operating mesh frequency (for the margin)"));
+    grid->addWidget(new QLabel(tr("f_m range"), this), 2, 0);
+    grid->addWidget(m_operatingFm, 2, 1);
+    grid->addWidget(new QLabel(tr("from"), this), 2, 2);
+    grid->addWidget(m_fmMin, 2, 3);
+    grid->addWidget(new QLabel(tr("to"), this), 2, 4);
+    grid->addWidget(m_fmMax, 2, 5);
+    grid->addWidget(new QLabel(tr("points"), this), 2, 6);
+    grid->addWidget(m_fmCount, 2, 7);
+    m_operatingFm->setPrefix(tr("operating "));
+    m_operatingFm->setMaximumWidth(200);
+    grid->setColumnStretch(8, 1);
+    layout->addLayout(grid);
+
+    auto* metrics = new QHBoxLayout;
+    metrics->addWidget(new QLabel(tr("Metrics:"), this));
+    for (int k = 0; k < 5; ++k) {
+        m_metricBoxes[k] = new QCheckBox(tr(kMetricTitles[k]), this);
+        m_metricBoxes[k]->setObjectName(QStringLiteral("studyMetric%1").arg(k));
+        m_metricBoxes[k]->setChecked(k < 3);
+        m_metricBoxes[k]->setToolTip(tr(kMetricTips[k]));
+        metrics->addWidget(m_metricBoxes[k]);
+    }
+    metrics->addStretch(1);
+    layout->addLayout(metrics);
+
+    auto* runRow = new QHBoxLayout;
+    m_runButton = new QPushButton(tr("Run study"), this);
+    m_runButton->setObjectName(QStringLiteral("runStudy"));
+    m_cancelButton = new QPushButton(tr("Cancel"), this);
+    m_cancelButton->setEnabled(false);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 1000);
+    m_progress->setMaximumWidth(180);
+    m_status = new QLabel(this);
+    m_status->setWordWrap(true);
+    runRow->addWidget(m_runButton);
+    runRow->addWidget(m_cancelButton);
+    runRow->addWidget(m_progress);
+    runRow->addWidget(m_status, 1);
+    layout->addLayout(runRow);
+    connect(m_runButton, &QPushButton::clicked, this, [this] { run(); });
+    connect(m_cancelButton, &QPushButton::clicked, this, &StudyView::cancel);
+
+    auto* plotRow = new QHBoxLayout;
+    m_xColumn = new QComboBox(this);
+    m_yColumn = new QComboBox(this);
+    m_colourColumn = new QComboBox(this);
+    for (QComboBox* c : {m_xColumn, m_yColumn, m_colourColumn}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(14);
+        connect(c, &QComboBox::currentTextChanged, this, [this] { refreshPlot(); });
+    }
+    plotRow->addWidget(new QLabel(tr("Plot x"), this));
+    plotRow->addWidget(m_xColumn);
+    plotRow->addWidget(new QLabel(tr("y"), this));
+    plotRow->addWidget(m_yColumn);
+    plotRow->addWidget(new QLabel(tr("colour"), this));
+    plotRow->addWidget(m_colourColumn);
+    plotRow->addStretch(1);
+    layout->addLayout(plotRow);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(controls);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    scroll->setFixedHeight(controls->sizeHint().height() + scroll->horizontalScrollBar()->sizeHint().height());
+    outer->addWidget(scroll);
+    m_plot = new PlotView(this);
+    m_plot->setToolTip(tr("click a design to load it into the editor (undo: Ctrl+Z)"));
+    outer->addWidget(m_plot, 1);
+    connect(m_plot, &PlotView::picked, this, [this](QPointF value) {
+        const long long d = designNear(value);
+        if (d < 0 || !m_result) return;
+        emit designChosen(m_resultSpec.designScene(m_resultScene, d), d);
+        m_status->setText(tr("design %1 loaded into the editor (Edit → Undo returns)").arg(d));
+    });
+    auto* timer = new QTimer(this);
+    timer->setInterval(100);
+    connect(timer, &QTimer::timeout, this, [this] {
+        if (m_running && m_fraction) {
+            const double f = m_fraction->load();
+            m_progress->setValue(static_cast<int>(std::lround(1000 * f)));
+            emit progressChanged(f);
+        }
+    });
+    timer->start();
+}
+
+void StudyView::fillPaths() {
+    const QString keep0 = m_axes[0].path->currentText(), keep1 = m_axes[1].path->currentText();
+    QStringList paths;
+    for (const std::string& p : numericScenePaths(m_scene.model)) paths << QString::fromStdString(p);
+    for (int i = 0; i < 2; ++i) {
+        QComboBox* c = m_axes[i].path;
+        const QSignalBlocker block(c);
+        c->clear();
+        if (i == 1) c->addItem(QString::fromLatin1(kNone));
+        c->addItems(paths);
+    }
+    const QString d0 = paths.contains(QStringLiteral("mesh.contact_ratio")) ? QStringLiteral("mesh.contact_ratio") : paths.value(0);
+    const QString d1 = paths.contains(QStringLiteral("friction.mu")) ? QStringLiteral("friction.mu") : QString::fromLatin1(kNone);
+    m_axes[0].path->setCurrentText(paths.contains(keep0) ? keep0 : d0);
+    m_axes[1].path->setCurrentText(keep1 == QLatin1String(kNone) || paths.contains(keep1) ? (keep1.isEmpty() ? d1 : keep1) : d1);
+    resetRange(m_axes[0]);
+    resetRange(m_axes[1]);
+}
+
+void StudyView::resetRange(Axis& a) {
+    const std::string path = a.path->currentText().toStdString();
+    const bool none = a.path->currentText() == QLatin1String(kNone) || path.empty();
+    for (QWidget* w : {static_cast<QWidget*>(a.min), static_cast<QWidget*>(a.max), static_cast<QWidget*>(a.count)})
+        w->setEnabled(!none);
+    if (none) return;
+    // The chart's default range for the field (axis panel), else +-20 % about the scene's value.
+    const ChartAxis axis = defaultAxisFor(path, m_scene);
+    double lo = axis.min, hi = axis.max;
+    if (!(hi > lo)) {
+        const double v = numericField(m_scene, path).value_or(1.0);
+        lo = v == 0.0 ? -1.0 : 0.8 * v;
+        hi = v == 0.0 ? 1.0 : 1.2 * v;
+        if (lo > hi) std::swap(lo, hi);
+    }
+    a.min->setValue(lo);
+    a.max->setValue(hi);
+}
+
+void StudyView::setScene(const Scene& scene) {
+    const bool modelChanged = scene.model != m_scene.model || m_axes[0].path->count() == 0;
+    // A new scene (preset or file, not an edit): the ranges of its chart.
+    const std::string key = scene.name + "|" + std::to_string(static_cast<int>(scene.units)) + "|" +
+                            std::to_string(static_cast<int>(scene.model));
+    const bool newScene = key != m_sceneKey;
+    m_sceneKey = key;
+    m_scene = scene;
+    for (QDoubleSpinBox* box : {m_fmMin, m_fmMax, m_operatingFm}) box->setSuffix(scene.units == Units::SI ? tr(" Hz") : QString());
+    if (modelChanged) fillPaths();
+    else if (newScene) resetRange(m_axes[0]), resetRange(m_axes[1]);
+    if (newScene) {
+        const ChartSpec chart = defaultChartSpec(scene, ChartResolution{});
+        const ChartAxis& fm = chart.x.isFm() ? chart.x : chart.y;
+        m_fmMin->setValue(fm.min > 0 ? fm.min : 1e-3);
+        m_fmMax->setValue(fm.max);
+        m_operatingFm->setValue(0.5 * (fm.min + fm.max));
+    }
+}
+
+StudySpec StudyView::spec() const {
+    StudySpec s;
+    for (const Axis& a : m_axes) {
+        if (a.path->currentText() == QLatin1String(kNone) || a.path->currentText().isEmpty()) continue;
+        s.grid.push_back({a.path->currentText().toStdString(), a.min->value(), a.max->value(), a.count->value()});
+    }
+    for (int k = 0; k < 5; ++k) {
+        if (!m_metricBoxes[k]->isChecked()) continue;
+        s.metrics.push_back(kMetrics[k]);
+        if (kMetrics[k] == StudyMetric::MaxURms) s.metrics.push_back(StudyMetric::MaxURmsFm);
+    }
+    s.fmMin = m_fmMin->value();
+    s.fmMax = m_fmMax->value();
+    s.fmCount = m_fmCount->value();
+    s.operatingFm = m_operatingFm->value();
+    return s;
+}
+
+void StudyView::setSpec(const StudySpec& spec) {
+    for (int i = 0; i < 2; ++i) {
+        Axis& a = m_axes[i];
+        if (i < static_cast<int>(spec.grid.size())) {
+            a.path->setCurrentText(QString::fromStdString(spec.grid[i].path));
+            a.min->setValue(spec.grid[i].min);
+            a.max->setValue(spec.grid[i].max);
+            a.count->setValue(spec.grid[i].count);
+        } else if (i == 1) {
+            a.path->setCurrentText(QString::fromLatin1(kNone));
+        }
+    }
+    for (int k = 0; k < 5; ++k)
+        m_metricBoxes[k]->setChecked(std::find(spec.metrics.begin(), spec.metrics.end(), kMetrics[k]) != spec.metrics.end());
+    m_fmMin->setValue(spec.fmMin);
+    m_fmMax->setValue(spec.fmMax);
+    m_fmCount->setValue(spec.fmCount);
+    m_operatingFm->setValue(spec.operatingFm);
+}
+
+QString StudyView::message() const { return m_status->text(); }
+
+bool StudyView::run() {
+    const StudySpec s = spec();
+    if (s.metrics.empty()) {
+        m_status->setText(tr("Choose at least one metric."));
+        return false;
+    }
+    if (const auto errors = s.validate(m_scene); !errors.empty()) {
+        m_status->setText(tr("Cannot run: %1: %2")
+                              .arg(QString::fromStdString(errors.front().path), QString::fromStdString(errors.front().message)));
+        return false;
+    }
+    cancel();
+    m_stop = std::make_shared<std::stop_source>();
+    m_fraction = std::make_shared<std::atomic<double>>(0.0);
+    auto executor = std::make_shared<QtConcurrentExecutor>();
+    const quint64 generation = ++m_generation;
+    const Scene base = m_scene;
+    auto* watcher = new QFutureWatcher<StudyResult>(this);
+    connect(watcher, &QFutureWatcher<StudyResult>::finished, this, [this, watcher, generation] {
+        watcher->deleteLater();
+        onFinished(watcher->future().result(), generation);
+    });
+    m_running = true;
+    m_runButton->setEnabled(false);
+    m_cancelButton->setEnabled(true);
+    m_progress->setValue(0);
+    m_status->setText(tr("Running %1 designs…").arg(s.designCount()));
+    watcher->setFuture(QtConcurrent::run(QThreadPool::globalInstance(),
+                                         [base, s, stop = m_stop->get_token(), fraction = m_fraction, executor] {
+                                             StudyRunControl control;
+                                             control.stop = stop;
+                                             control.executor = executor.get();
+                                             control.progress = [fraction](double f) { fraction->store(f); };
+                                             StudyResult r;
+                                             try {
+                                                 r = runStudy(base, s, control);
+                                             } catch (const std::exception& e) {
+                                                 r.status = Status::Failed;
+                                                 r.message = e.what();
+                                             }
+                                             return r;
+                                         }));
+    m_resultSpec = s;
+    m_resultScene = base;
+    return true;
+}
+
+void StudyView::cancel() {
+    if (m_stop) m_stop->request_stop();
+}
+
+void StudyView::onFinished(StudyResult result, quint64 generation) {
+    if (generation != m_generation) return;  // a newer run superseded this one
+    m_running = false;
+    m_runButton->setEnabled(true);
+    m_cancelButton->setEnabled(false);
+    m_progress->setValue(result.status == Status::Ok ? 1000 : m_progress->value());
+    QString text;
+    if (result.status == Status::Failed) {
+        text = tr("Study failed: %1").arg(QString::fromStdString(result.message));
+    } else {
+        text = tr("%1 of %2 designs in %3 s (%4 Floquet evaluations), %5 not ok%6")
+                   .arg(result.computed)
+                   .arg(m_resultSpec.designCount())
+                   .arg(result.cost.seconds, 0, 'g', 3)
+                   .arg(result.cost.floquetEvaluations)
+                   .arg(result.failed)
+                   .arg(result.status == Status::Cancelled ? tr(" — cancelled, finished designs kept") : QString());
+    }
+    m_status->setText(text);
+    m_result = std::move(result);
+    // Plot columns: the varied paths and the numeric metric columns.
+    const QString x = m_xColumn->currentText(), y = m_yColumn->currentText(), c = m_colourColumn->currentText();
+    const QStringList columns = plotColumns();
+    for (QComboBox* box : {m_xColumn, m_yColumn, m_colourColumn}) {
+        const QSignalBlocker block(box);
+        box->clear();
+        box->addItems(columns);
+    }
+    const auto paths = m_resultSpec.variedPaths();
+    QStringList metrics;
+    for (const auto& m : m_resultSpec.metricColumns())
+        if (m != "margin_label") metrics << QString::fromStdString(m);
+    const QString dx = columns.contains(x) ? x : columns.value(0);
+    const QString dy = columns.contains(y) ? y : (paths.size() > 1 ? QString::fromStdString(paths[1]) : metrics.value(0));
+    const QString dc = columns.contains(c) ? c : metrics.value(0);
+    setPlotColumns(dx, dy, dc);
+    emit resultChanged();
+}
+
+QStringList StudyView::plotColumns() const {
+    QStringList out;
+    if (!m_result) return out;
+    for (const auto& p : m_resultSpec.variedPaths()) out << QString::fromStdString(p);
+    for (const auto& m : m_resultSpec.metricColumns())
+        if (m != "margin_label") out << QString::fromStdString(m);
+    return out;
+}
+
+void StudyView::setPlotColumns(const QString& x, const QString& y, const QString& colour) {
+    for (auto [box, text] : {std::pair{m_xColumn, x}, std::pair{m_yColumn, y}, std::pair{m_colourColumn, colour}}) {
+        const QSignalBlocker block(box);
+        box->setCurrentText(text);
+    }
+    refreshPlot();
+}
+
+std::optional<double> StudyView::columnValue(const StudyRow& row, const QString& column) const {
+    const auto paths = m_resultSpec.variedPaths();
+    for (std::size_t j = 0; j < paths.size(); ++j)
+        if (column == QString::fromStdString(paths[j]) && j < row.values.size()) return row.values[j];
+    if (row.status != DesignStatus::Ok && row.status != DesignStatus::NotConverged) return std::nullopt;
+    const std::string c = column.toStdString();
+    double v = std::numeric_limits<double>::quiet_NaN();
+    if (c == "unstable_fraction") v = row.unstableFraction;
+    else if (c == "margin") v = row.margin;
+    else if (c == "max_sigma") v = row.maxSigma;
+    else if (c == "max_u_rms") v = row.maxURms;
+    else if (c == "max_u_rms_fm") v = row.maxURmsFm;
+    else if (c == "contact_loss_fraction") v = row.contactLossFraction;
+    else if (c.size() == 2 && c[0] == 'f' && c[1] >= '1' && c[1] <= '3' && row.frequencies.size() > static_cast<std::size_t>(c[1] - '1'))
+        v = row.frequencies[static_cast<std::size_t>(c[1] - '1')];
+    if (!std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+QString StudyView::csvText() const {
+    if (!m_result) return {};
+    std::string out = studyCsvHeader(m_resultSpec);
+    for (const StudyRow& row : m_result->rows) out += studyCsvRow(m_resultSpec, row);
+    return QString::fromStdString(out);
+}
+
+}  // namespace strutt::ui
