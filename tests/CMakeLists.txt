@@ -6,6 +6,7 @@ add_executable(strutt_core_tests
   core/geometry/test_stiffness.cpp
   core/scene/test_scene_validate.cpp
   core/scene/test_scene_io.cpp
+  core/scene/test_operating_speed.cpp
   core/scene/test_scene_files.cpp
   core/scene/test_scene_override_csv.cpp
   core/scene/test_scene_geometry.cpp

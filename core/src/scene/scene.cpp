@@ -215,6 +215,7 @@ std::vector<FieldError> validate(const Scene& scene) {
     checker.check("damping.zeta", scene.damping.zeta, inclusive(0.0), exclusive(1.0));
     checker.nonNegative("load.torque", scene.load.torque);
     checker.nonNegative("load.backlash", scene.load.backlash);
+    checker.nonNegative("load.operating_fm", scene.load.operatingFm);
     auto errors = checker.take();
     // A geometry scene: the drawing's errors name geometry.* (the derived fields are checked
     // above too, so a derivation outside the model's ranges is reported under its own path).

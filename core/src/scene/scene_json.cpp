@@ -321,9 +321,10 @@ Scene sceneFromJson(const Json& doc) {
     }
     if (const auto damping = top.section("damping", {"zeta"}))
         damping->read("zeta", scene.damping.zeta);
-    if (const auto load = top.section("load", {"torque", "backlash"})) {
+    if (const auto load = top.section("load", {"torque", "backlash", "operating_fm"})) {
         load->read("torque", scene.load.torque);
         load->read("backlash", scene.load.backlash);
+        load->read("operating_fm", scene.load.operatingFm);
     }
     if (const auto effects =
             top.section("effects", {"stiffness_variation", "friction_moment", "friction_bending",
@@ -489,6 +490,8 @@ Json sceneToJson(const Scene& scene, bool full) {
         Json load = Json::object();
         load["torque"] = numberJson(scene.load.torque, "load.torque");
         load["backlash"] = numberJson(scene.load.backlash, "load.backlash");
+        // Written only when given, so scenes without one keep their files byte for byte.
+        if (scene.load.operatingFm != 0.0) load["operating_fm"] = numberJson(scene.load.operatingFm, "load.operating_fm");
         j["load"] = std::move(load);
     }
     Json effects = Json::object();

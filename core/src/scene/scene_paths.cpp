@@ -27,6 +27,7 @@ const std::array kFields = {
     STRUTT_FIELD("damping.zeta", GearPair, s.damping.zeta),
     STRUTT_FIELD("load.torque", GearPair, s.load.torque),
     STRUTT_FIELD("load.backlash", GearPair, s.load.backlash),
+    STRUTT_FIELD("load.operating_fm", GearPair, s.load.operatingFm),
     STRUTT_FIELD("pressure_angle_deg", GearPair, s.pressureAngleDeg),
     STRUTT_FIELD("pinion.base_radius", GearPair, s.pinion.baseRadius),
     STRUTT_FIELD("pinion.inertia", GearPair, s.pinion.inertia),

@@ -3,7 +3,9 @@
 // is checked against independent Floquet analyses on either side of it.
 #include <gtest/gtest.h>
 
+#include <QLabel>
 #include <QRegularExpression>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "strutt/floquet/floquet.h"
 #include "strutt/model/model.h"
 #include "strutt/ui/stability/stability_chart_view.h"
+#include "strutt/ui/editor/scene_editor.h"
 #include "strutt/ui/stability/stability_tab.h"
 #include "strutt/ui/window/main_window.h"
 
@@ -84,6 +87,30 @@ TEST_F(ReadoutFixture, ShowsPinionSpeedTorqueAndPowerOfAnSIScene) {
     EXPECT_DOUBLE_EQ(m.captured(2).toDouble(), scene.load.torque);
     const double kw = scene.load.torque * 2.0 * std::acos(-1.0) * rpm / 60.0 / 1e3;
     EXPECT_NEAR(m.captured(3).toDouble(), kw, 1e-3 * kw);
+}
+
+TEST_F(ReadoutFixture, TheOperatingSpeedMarksTheDesignPointWithoutRecomputingTheChart) {
+    open(QStringLiteral("liu-parker-sec5"));
+    QSignalSpy finished(&window, &MainWindow::chartFinished);
+    ASSERT_TRUE(window.sceneEditor()->editField(QStringLiteral("load.operating_fm"), 9.0));
+    EXPECT_TRUE(window.isChartCurrent());  // read by no analysis: no rerun
+    QTest::qWait(400);
+    EXPECT_EQ(finished.count(), 0);
+    // The status names the design point (the operating f_m and the scene's epsilon = 0.3),
+    // its verdict and the nearest boundary along f_m; the chart carries the operating line.
+    const auto* message = window.findChild<QLabel*>(QStringLiteral("messageLabel"));
+    ASSERT_NE(message, nullptr);
+    const QString text = message->text();
+    EXPECT_TRUE(text.contains(QStringLiteral("design point f_m = 9, mesh.epsilon = 0.3: \u03c3 = "))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("nearest boundary along f_m"))) << text.toStdString();
+    Scene at = window.scene();
+    const Verdict v = computeFloquet(periodicSystem(at, 9.0), FloquetSettings{}).verdict;
+    EXPECT_TRUE(text.contains(v == Verdict::Unstable ? QStringLiteral("(unstable)") : QStringLiteral("(stable)")))
+        << text.toStdString();
+    bool line = false;
+    for (const auto& c : window.stabilityTab()->overlays())
+        line = line || (c.label == QStringLiteral("operating f_m = 9") && !c.dashed && c.points.front().x() == 9.0);
+    EXPECT_TRUE(line);
 }
 
 }  // namespace

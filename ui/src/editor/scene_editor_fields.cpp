@@ -307,6 +307,11 @@ void SceneEditor::buildFields() {
         tr("B \u2014 backlash: contact loss \u0393_i of Eq. (13) in the nonlinear response; "
            "allowed B \u2265 0"),
         QStringLiteral("m"), true);
+    add(QStringLiteral("load.operating_fm"), kLoad, tr("Operating f_m"),
+        tr("the design's operating mesh frequency f_m = z1 n1 / 60 (pinion speed n1 in rpm): marked "
+           "on the stability chart with its distance to the nearest boundary; 0 = not given; "
+           "allowed f_m \u2265 0"),
+        QStringLiteral("Hz"), true);
 
     const auto hill = [&](QString path, QString label, QString tooltip) {
         add(std::move(path), kHill, std::move(label), std::move(tooltip), QString(), false).hill =

@@ -233,6 +233,7 @@ void StudyView::setScene(const Scene& scene) {
                             std::to_string(static_cast<int>(scene.model));
     const bool newScene = key != m_sceneKey;
     m_sceneKey = key;
+    const double previousOperating = m_scene.load.operatingFm;
     m_scene = scene;
     for (QDoubleSpinBox* box : {m_fmMin, m_fmMax, m_operatingFm}) box->setSuffix(scene.units == Units::SI ? tr(" Hz") : QString());
     if (modelChanged) fillPaths();
@@ -244,6 +245,9 @@ void StudyView::setScene(const Scene& scene) {
         m_fmMax->setValue(fm.max);
         m_operatingFm->setValue(0.5 * (fm.min + fm.max));
     }
+    // The scene's operating speed, when it has one, is the study's operating f_m.
+    if (scene.load.operatingFm > 0.0 && (newScene || scene.load.operatingFm != previousOperating))
+        m_operatingFm->setValue(scene.load.operatingFm);
 }
 
 StudySpec StudyView::spec() const {

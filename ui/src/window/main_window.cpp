@@ -574,6 +574,12 @@ void MainWindow::onSceneEdited(const strutt::Scene& scene) {
     const bool sameChart = (m_chartCurrent || m_runner->isRunning()) &&
                            stabilityInputs(scene) == stabilityInputs(m_chartScene);
     if (!sameChart) scheduleChart();
+    if (sameChart && scene.load.operatingFm != m_shownOperatingFm) {
+        // The operating speed is read by no analysis: the chart stays, its line and the status move.
+        m_stability->setOverlays(withOperatingLine(m_baseOverlays));
+        if (m_chartCurrent) setMessage(m_chartMessage + designPointText());
+    }
+    m_shownOperatingFm = scene.load.operatingFm;
     emit sceneChanged(scene);
 }
 
@@ -608,10 +614,31 @@ void MainWindow::runChart() {
             line.points.push_back(axis == &m_chartSpec.y ? QPointF(t, *value) : QPointF(*value, t));
         overlays.push_back(line);
     }
-    m_stability->setOverlays(overlays);
+    m_baseOverlays = overlays;
+    m_stability->setOverlays(withOperatingLine(overlays));
     m_progressBar->setValue(0);
     setMessage(tr("Computing %1 x %2 cells...").arg(m_chartSpec.x.count).arg(m_chartSpec.y.count));
     m_runner->start(m_chartScene, m_chartSpec);
+}
+
+QVector<ChartOverlayCurve> MainWindow::withOperatingLine(QVector<ChartOverlayCurve> overlays) const {
+    // The design's operating speed (load.operating_fm) as a solid line across an fm axis; with
+    // the scene's value of the other axis it marks the design point (issue #13).
+    const double fmOp = scene().load.operatingFm;
+    for (const ChartAxis* axis : {&m_chartSpec.x, &m_chartSpec.y}) {
+        if (!axis->isFm() || !(fmOp > 0.0) || fmOp < std::min(axis->min, axis->max) || fmOp > std::max(axis->min, axis->max))
+            continue;
+        const ChartAxis& other = axis == &m_chartSpec.x ? m_chartSpec.y : m_chartSpec.x;
+        ChartOverlayCurve line;
+        const FrequencyUnit unit = axisPanel()->frequencyUnit();
+        line.label = unit == FrequencyUnit::Rpm ? tr("operating n1 = %1 rpm").arg(fmOp * frequencyFactor(unit, scene()), 0, 'g', 6)
+                                                : tr("operating f_m = %1").arg(fmOp, 0, 'g', 6);
+        line.dashed = false;
+        for (const double t : {other.min, other.max})
+            line.points.push_back(axis == &m_chartSpec.x ? QPointF(fmOp, t) : QPointF(t, fmOp));
+        overlays.push_back(line);
+    }
+    return overlays;
 }
 
 void MainWindow::onPartial(std::shared_ptr<const strutt::StabilityChart> chart) {
@@ -629,10 +656,11 @@ void MainWindow::onFinished(const strutt::ui::ChartResult& result) {
     setRunning(false);
     m_progressBar->setValue(kProgressSteps);
     m_chartCurrent = chart.status != Status::Cancelled;
-    setMessage(tr("Chart: %1 cells in %2 s (boundaries %3 s)")
-                   .arg(chart.computedCells)
-                   .arg(chart.seconds, 0, 'f', 2)
-                   .arg(chart.boundarySeconds, 0, 'f', 2));
+    m_chartMessage = tr("Chart: %1 cells in %2 s (boundaries %3 s)")
+                         .arg(chart.computedCells)
+                         .arg(chart.seconds, 0, 'f', 2)
+                         .arg(chart.boundarySeconds, 0, 'f', 2);
+    setMessage(m_chartMessage + designPointText());
     if (m_chartCurrent) emit chartFinished();
 }
 

@@ -209,6 +209,27 @@ QString MainWindow::operatingPointText(const ReadoutPoint& point) const {
     return text;
 }
 
+QString MainWindow::designPointText() const {
+    const Scene& edited = scene();
+    const StabilityChart& chart = m_stability->chart();
+    const double fmOp = edited.load.operatingFm;
+    if (!(fmOp > 0.0) || chart.cells.empty() || (chart.x.isFm() == chart.y.isFm())) return {};
+    const ChartAxis& other = chart.x.isFm() ? chart.y : chart.x;
+    const auto value = numericField(edited, other.name);
+    if (!value) return {};
+    const ReadoutPoint point = chart.x.isFm() ? readoutPoint(fmOp, *value) : readoutPoint(*value, fmOp);
+    const auto [at, fmAt] = sceneAtPoint(point);
+    if (!validate(at).empty()) return {};
+    QString text = tr("; design point %1, %2").arg(point.xText, point.yText);
+    try {
+        const FloquetResult r = computeFloquet(periodicSystem(at, fmAt), FloquetSettings{});
+        text += QStringLiteral(": \u03c3 = %1 (%2)").arg(r.floquetExponent, 0, 'g', 4).arg(verdictText(r.verdict));
+    } catch (const std::exception& e) {
+        text += tr(": Floquet analysis failed: %1").arg(QString::fromStdString(e.what()));
+    }
+    return text + operatingPointText(point);
+}
+
 void MainWindow::onPointClicked(double x, double y) {
     const auto [sceneAt, fm] = sceneAtPoint(readoutPoint(x, y));
     emit pointActivated(sceneAt, fm);

@@ -85,6 +85,10 @@ struct DampingParams {
 struct LoadParams {
     double torque = 0.0;    ///< T1 on the pinion, N m
     double backlash = 0.0;  ///< B, m
+    /// The design's operating mesh frequency (per time unit: Hz for SI scenes, f_m = z1 n1 / 60);
+    /// 0: not given. Read by the GUI (design point on the chart, read-out, study default), never
+    /// by an analysis.
+    double operatingFm = 0.0;
     bool operator==(const LoadParams&) const = default;
 };
 

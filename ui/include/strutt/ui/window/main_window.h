@@ -109,6 +109,11 @@ public:
     [[nodiscard]] ReadoutPoint readoutPoint(double x, double y) const;
     /// "; nearest boundary along f_m at … (+x %); n1 = … rpm, T1 = … N·m, P = … kW" for the read-out.
     [[nodiscard]] QString operatingPointText(const ReadoutPoint& point) const;
+    /// "; design point f_m = …, ε = …: σ = … (stable), nearest boundary along f_m …" for a scene
+    /// with an operating f_m (load.operating_fm) on a chart over f_m; empty otherwise.
+    [[nodiscard]] QString designPointText() const;
+    /// overlays plus the operating-speed line of the edited scene (load.operating_fm).
+    [[nodiscard]] QVector<ChartOverlayCurve> withOperatingLine(QVector<ChartOverlayCurve> overlays) const;
     /// The scene and fm at a read-out point (the axis values applied to the scene shown).
     [[nodiscard]] std::pair<strutt::Scene, double> sceneAtPoint(const ReadoutPoint& point) const;
 
@@ -219,6 +224,9 @@ private:
     bool m_recovered = false;  ///< restored from an autosave, not saved since
     bool m_autosaveDirty = false;  ///< edits since the last autosave
     bool m_crashed = false;        ///< simulateCrashForTesting(): leave the autosave behind
+    QVector<ChartOverlayCurve> m_baseOverlays;  ///< tongues and scene lines of the shown chart
+    QString m_chartMessage;                      ///< "Chart: N cells in …" of the shown chart
+    double m_shownOperatingFm = 0.0;
     std::unique_ptr<AutosaveSlot> m_autosave;
     UnsavedDecider m_unsavedDecider;
     RecoveryDecider m_recoveryDecider;
