@@ -31,7 +31,7 @@ add_library(strutt_core
   src/floquet/floquet.cpp src/floquet/floquet_methods.cpp src/floquet/floquet_reference.cpp
   src/floquet/linear_periodic.cpp
   # stability: charts, boundaries, tongue labels, perturbation theory, chart CSV
-  src/stability/tongue.cpp src/stability/perturbation.cpp src/stability/chart.cpp src/stability/crossing.cpp
+  src/stability/tongue.cpp src/stability/perturbation.cpp src/stability/chart.cpp src/stability/adaptive_chart.cpp src/stability/crossing.cpp
   src/stability/chart_csv.cpp
   # response: transients (piecewise and reference), contact levels, speed sweeps
   src/response/response.cpp src/response/contact_levels.cpp src/response/piecewise_response.cpp

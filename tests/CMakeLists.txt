@@ -26,6 +26,7 @@ add_executable(strutt_core_tests
   core/stability/test_perturbation.cpp
   core/stability/test_perturbation_numeric.cpp
   core/stability/test_chart.cpp
+  core/stability/test_adaptive_chart.cpp
   core/stability/test_tongue.cpp
   core/response/test_response.cpp
   core/response/test_piecewise_response.cpp

@@ -13,6 +13,8 @@
 #include "strutt/stability/perturbation.h"
 #include "strutt/scene/scene_paths.h"
 #include "strutt/stability/tongue.h"
+#include "stability/adaptive_chart.h"
+#include "stability/chart_evaluator.h"
 #include "stability/crossing.h"
 
 namespace strutt {
@@ -30,51 +32,7 @@ std::string fmt(double v) {
     return os.str();
 }
 
-/// A chart is a set of lines along the fm axis (one model per line) when an axis is fm, or of
-/// independent cells otherwise.
-class Evaluator {
-public:
-    Evaluator(const Scene& scene, const ChartSpec& spec) : m_scene(scene), m_spec(spec) {}
-
-    [[nodiscard]] bool fmLines() const { return m_scene.model == ModelKind::GearPair && (m_spec.x.isFm() || m_spec.y.isFm()); }
-
-    /// Scene at the non-fm coordinates (x, y).
-    [[nodiscard]] Scene sceneAt(double x, double y) const {
-        Scene s = m_scene;
-        if (!m_spec.x.isFm()) setNumericField(s, m_spec.x.name, x);
-        if (!m_spec.y.isFm()) setNumericField(s, m_spec.y.name, y);
-        return s;
-    }
-
-    [[nodiscard]] double fmAt(double x, double y) const {
-        if (m_spec.x.isFm()) return x;
-        if (m_spec.y.isFm()) return y;
-        return m_spec.fm;
-    }
-
-    /// One cell; model may be a cached GearPairModel of the same non-fm coordinates.
-    [[nodiscard]] ChartCell evaluate(double x, double y, const GearPairModel* model) const {
-        return evaluateCell(
-            [&] {
-                return model != nullptr ? model->periodicSystem(fmAt(x, y), model->defaultBlock())
-                                        : periodicSystem(sceneAt(x, y), fmAt(x, y));
-            },
-            m_spec.settings);
-    }
-
-    [[nodiscard]] std::unique_ptr<GearPairModel> lineModel(double x, double y) const {
-        if (!fmLines()) return nullptr;
-        try {
-            return std::make_unique<GearPairModel>(sceneAt(x, y));
-        } catch (const std::exception&) {
-            return nullptr;
-        }
-    }
-
-private:
-    const Scene& m_scene;
-    const ChartSpec& m_spec;
-};
+using Evaluator = detail::ChartEvaluator;
 
 bool unstable(const ChartCell& c) { return c.computed && c.verdict == Verdict::Unstable; }
 
@@ -226,7 +184,10 @@ std::vector<ChartRegion> findRegions(const StabilityChart& chart, const Scene& s
             const int c = stack.back();
             stack.pop_back();
             ++r.cells;
-            if (chart.cells[static_cast<std::size_t>(c)].floquetExponent > chart.cells[static_cast<std::size_t>(peak)].floquetExponent) peak = c;
+            // The peak among evaluated cells (an inferred cell's exponent is for display only).
+            const ChartCell& cc = chart.cells[static_cast<std::size_t>(c)];
+            const ChartCell& cp = chart.cells[static_cast<std::size_t>(peak)];
+            if (!cc.inferred && (cp.inferred || cc.floquetExponent > cp.floquetExponent)) peak = c;
             const int ix = c % nx, iy = c / nx;
             const int nb[4][2] = {{ix - 1, iy}, {ix + 1, iy}, {ix, iy - 1}, {ix, iy + 1}};
             for (const auto& n : nb) {
@@ -316,8 +277,11 @@ std::vector<NarrowTongue> probeNarrow(const StabilityChart& chart, const Evaluat
             NarrowTongue nt;
             nt.label = t.label;
             nt.other = ov;
-            nt.fmLow = locate(b, cellAt(left), fmAxis.value(left));
-            nt.fmHigh = locate(b, cellAt(right), fmAxis.value(right));
+            // An inferred grid cell (adaptive charts) is evaluated here as the dense grid has it,
+            // so that the located edges are the dense chart's.
+            auto gridCell = [&](int i) { return cellAt(i).inferred ? cellAtFm(fmAxis.value(i)) : cellAt(i); };
+            nt.fmLow = locate(b, gridCell(left), fmAxis.value(left));
+            nt.fmHigh = locate(b, gridCell(right), fmAxis.value(right));
             perLine[static_cast<std::size_t>(line)].push_back(nt);
         }
     });
@@ -352,6 +316,14 @@ std::optional<double> parseDouble(std::string_view s) {
 }
 
 }  // namespace
+
+std::string_view refineName(ChartRefine refine) { return refine == ChartRefine::Auto ? "auto" : "off"; }
+
+std::optional<ChartRefine> parseRefine(std::string_view name) {
+    if (name == "auto") return ChartRefine::Auto;
+    if (name == "off") return ChartRefine::Off;
+    return std::nullopt;
+}
 
 ChartAxis parseChartAxis(std::string_view text) {
     std::vector<std::string_view> parts;
@@ -529,16 +501,26 @@ StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, 
         });
     };
 
-    if (spec.coarseStride > 1 && nx * ny > 64) {
-        runPass(spec.coarseStride, true);
-        if (control.partial && !control.stop.stop_requested()) {
-            chart.computedCells = done.load();
+    chart.refine = spec.refine;
+    // Adaptive where the theory can seed narrow tongues (lines along fm); elsewhere every cell
+    // is evaluated also under Auto (docs/model.md, "Adaptive charts").
+    if (spec.refine == ChartRefine::Auto && lines) {
+        detail::computeAdaptiveCells(chart, eval, exec, control, [&] {
             chart.seconds = seconds(start);
-            control.partial(chart);
+            if (control.partial && !control.stop.stop_requested()) control.partial(chart);
+        });
+    } else {
+        if (spec.coarseStride > 1 && nx * ny > 64) {
+            runPass(spec.coarseStride, true);
+            if (control.partial && !control.stop.stop_requested()) {
+                chart.computedCells = done.load();
+                chart.seconds = seconds(start);
+                control.partial(chart);
+            }
         }
+        runPass(1, false);
+        chart.computedCells = done.load();
     }
-    runPass(1, false);
-    chart.computedCells = done.load();
     chart.seconds = seconds(start);
     if (control.stop.stop_requested()) {
         chart.status = Status::Cancelled;

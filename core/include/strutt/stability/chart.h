@@ -8,6 +8,8 @@
 // it finished (computed = true) and Status::Cancelled.
 
 #include <functional>
+#include <limits>
+#include <optional>
 #include <stop_token>
 #include <string>
 #include <string_view>
@@ -34,6 +36,14 @@ struct ChartAxis {
 /// names the part that is wrong and the expected form.
 [[nodiscard]] ChartAxis parseChartAxis(std::string_view text);
 
+/// How the grid is evaluated (issue #15 item 3; docs/model.md "Adaptive charts").
+enum class ChartRefine {
+    Off,   ///< every cell evaluated (the dense reference)
+    Auto,  ///< a coarse grid refined where the verdict or the theory says it must be
+};
+[[nodiscard]] std::string_view refineName(ChartRefine refine);  ///< "off", "auto"
+[[nodiscard]] std::optional<ChartRefine> parseRefine(std::string_view name);
+
 struct ChartSpec {
     ChartAxis x;
     ChartAxis y;
@@ -54,6 +64,13 @@ struct ChartSpec {
     /// where the grid shows none, and bisect its edges (ChartSpec boundaries; gear pairs with an
     /// fm axis only).
     bool probeNarrowTongues = true;
+    /// Off: every cell is evaluated. Auto: a coarse grid (stride <= 16 cells, at least 8
+    /// blocks per axis), blocks split where their evaluated cells disagree in verdict, where a
+    /// cell is not ok or within 100 error estimates of r = 1, where sigma changes fast, or where
+    /// a multiple-scales tongue (mean-corrected, s <= 6) narrower than a block is predicted;
+    /// the cells of the other blocks are inferred (ChartCell::inferred). Equal verdict maps are
+    /// tested on the presets and on random scenes (docs/model.md).
+    ChartRefine refine = ChartRefine::Off;
     /// Optional processing order of the parallel work units (a permutation); results do not
     /// depend on it. For tests.
     std::vector<int> workOrder;
@@ -68,7 +85,16 @@ struct ChartSpec {
 };
 
 struct ChartCell {
+    /// The cell has a result: evaluated, or (adaptive charts) inferred.
     bool computed = false;
+    /// Adaptive charts: not evaluated; the verdict is that of the enclosing block, whose
+    /// evaluated cells (corners and any on its edges) all have this verdict, and
+    /// [sigmaMin, sigmaMax] is their range of Floquet exponents. logSpectralRadius and
+    /// floquetExponent then hold the bilinear interpolation of the block's corners for display
+    /// only; the CSV never writes them (chart_csv.h).
+    bool inferred = false;
+    double sigmaMin = std::numeric_limits<double>::quiet_NaN();
+    double sigmaMax = std::numeric_limits<double>::quiet_NaN();
     double logSpectralRadius = 0.0;
     double floquetExponent = 0.0;
     double errorEstimate = 0.0;  ///< absolute, on r (relative when r overflows)
@@ -112,7 +138,9 @@ struct StabilityChart {
     std::vector<NarrowTongue> narrowTongues;
     Status status = Status::Ok;
     std::string message;
-    int computedCells = 0;
+    ChartRefine refine = ChartRefine::Off;  ///< how the cells were obtained (the CSV's columns)
+    int computedCells = 0;                  ///< cells evaluated (grid passes)
+    int inferredCells = 0;                  ///< adaptive charts: cells inferred, not evaluated
     double seconds = 0.0;          ///< grid passes
     double boundarySeconds = 0.0;  ///< boundary refinement, reported separately
     long long boundaryEvaluations = 0;  ///< extra evaluations of the grid crossings
