@@ -94,6 +94,9 @@ int runChart(const ChartOptions& o, std::ostream& out) {
     spec.settings.tol = o.tol;
     spec.fm = o.fm.value_or(0.0);
     spec.boundaryTolerance = o.boundaryTol;
+    const auto refine = parseRefine(o.refine);
+    if (!refine) throw InputError("--refine '" + o.refine + "' is unknown: allowed auto, off");
+    spec.refine = *refine;
     spec.boundaries = !o.noBoundaries || !o.boundaries.empty() || !o.png.empty() || !o.svg.empty();
     if (o.threads < 0 || o.threads > 256)
         throw InputError("--threads = " + std::to_string(o.threads) + " is out of range: allowed 0 (all cores) .. 256");
@@ -116,7 +119,9 @@ int runChart(const ChartOptions& o, std::ostream& out) {
     j["status"] = statusName(chart.status);
     if (!chart.message.empty()) j["message"] = chart.message;
     j["cells"] = chart.cells.size();
+    j["refine"] = std::string(refineName(chart.refine));
     j["computed_cells"] = chart.computedCells;
+    j["inferred_cells"] = chart.inferredCells;
     j["unstable_cells"] = unstable;
     j["threads"] = pool.concurrency();
     j["method"] = methodName(spec.settings.method);

@@ -19,6 +19,7 @@ struct ChartOptions {
     std::string overlay;  ///< perturbation CSV (y,label,type,p,q,s,fm_low,fm_high) drawn over images
     bool noBoundaries = false;
     double boundaryTol = 1e-9;  ///< crossing tolerance, a fraction of the axis span
+    std::string refine = "off";  ///< auto | off (ChartSpec::refine)
 };
 
 int runChart(const ChartOptions& options, std::ostream& out);

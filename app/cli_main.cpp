@@ -108,6 +108,8 @@ int main(int argc, char** argv) {
     chart->add_flag("--no-boundaries", chartOpts.noBoundaries, "skip boundary refinement (grid only)");
     chart->add_option("--boundary-tol", chartOpts.boundaryTol,
                       "boundary crossing tolerance as a fraction of the axis span (1e-14 .. 0.1, default 1e-9)");
+    chart->add_option("--refine", chartOpts.refine,
+                      "auto: evaluate a coarse grid and refine where verdicts disagree or theory predicts a narrow tongue; off: every cell (default off)");
     chart->add_option("--overlay", chartOpts.overlay, "perturbation CSV (from `strutt-cli perturbation`) drawn dashed on the image");
 
     WorkPrecisionCliOptions wpOpts;
