@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <numbers>
 #include <vector>
 
 #include "strutt/stability/perturbation.h"
@@ -200,11 +201,12 @@ class AdaptiveGrid {
         return false;
     }
 
-    /// Seeds from the multiple-scales theory (mean-corrected, s <= 6, as the narrow-tongue
-    /// probe), evaluated with the coarse grid on every k-th line along fm (k a quarter of the
-    /// coarse stride across the lines), for each tongue with backbone b and margin
-    /// m = max(h, 0.005 b) (h one cell along fm; first-order edges and backbones are off by
-    /// O(eps^2), up to ~1 % of fm at eps = 0.3 on the random scenes of the tests):
+    /// Seeds from the multiple-scales theory (mean-corrected, harmonics s = 1 .. max(6, the
+    /// last s whose 2 f_max / s is on the axis, <= 32)), evaluated with the coarse grid on every
+    /// k-th line along fm (k a quarter of the coarse stride across the lines), for each tongue
+    /// with backbone b and margin m = max(h, 0.015 b) (h one cell along fm; first-order
+    /// backbones are off by up to ~0.8 % of fm on the Sec. 5 pair, also at eps = 0 through the
+    /// friction terms, and on random scene 27 of the tests):
     ///   - predicted, narrower than 2 h: every cell in [fm_low - max(w, m), fm_high + max(w, m)]
     ///     (such a tongue holds at most a few cells of the grid, which no coarse corner sees);
     ///   - predicted, wider: the cell nearest the backbone;
@@ -227,6 +229,11 @@ class AdaptiveGrid {
             PerturbationResult pr;
             try {
                 pr = computePerturbation(*m, {6, PerturbationVariant::MeanCorrected});
+                // Every harmonic whose principal tongue 2 f_max / s falls on the axis (up to 32).
+                const double fMax = pr.modes.omega.maxCoeff() / (2.0 * std::numbers::pi);
+                const int orders = static_cast<int>(std::min(32.0, std::ceil(2.0 * fMax / fa.min)));
+                if (orders > 6)
+                    pr = computePerturbation(*m, {orders, PerturbationVariant::MeanCorrected});
             } catch (const std::exception&) {
                 return;  // the averaged system flutters: no prediction on this line
             }
@@ -242,7 +249,7 @@ class AdaptiveGrid {
                 if (!std::isfinite(b) || b < fa.min - 0.02 * std::abs(b) ||
                     b > fa.max + 0.02 * std::abs(b))
                     continue;
-                const double margin = std::max(h, 0.005 * std::abs(b));
+                const double margin = std::max(h, 0.015 * std::abs(b));
                 if (t.boundary.exists && t.boundary.bounded && std::isfinite(t.fmLow) &&
                     std::isfinite(t.fmHigh)) {
                     const double w = t.fmHigh - t.fmLow;

@@ -185,6 +185,23 @@ TEST(AdaptiveChart, FiftyRandomScenesGiveTheDenseVerdictMap) {
                 100.0 * static_cast<double>(evaluated) / static_cast<double>(cells));
 }
 
+// fm on y (lines along fm are the columns) and damping on x: the same verdict map as dense.
+TEST(AdaptiveChart, FmOnTheYAxisGivesTheDenseVerdictMap) {
+    const Scene scene = presetScene("liu-parker-sec5");
+    ChartSpec spec;
+    spec.x = parseChartAxis("damping.zeta:0:0.02:17");
+    spec.y = parseChartAxis("fm:1:13:65");
+    spec.settings.tol = 1e-8;
+    spec.boundaries = false;
+    spec.identifyTongues = false;
+    ThreadPoolExecutor two(2);
+    const Comparison c = compare(chart(scene, spec, ChartRefine::Off, two),
+                                 chart(scene, spec, ChartRefine::Auto, two), "fm on y");
+    EXPECT_EQ(c.mismatches, 0);
+    EXPECT_GT(c.inferred, 0);
+    std::printf("fm on y: %d of %d cells evaluated\n", c.evaluated, c.cells);
+}
+
 /// Edges of the grid between cells of different verdict: the boundary length in cells.
 int verdictChanges(const StabilityChart& c) {
     int n = 0;
