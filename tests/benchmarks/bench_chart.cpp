@@ -1,6 +1,7 @@
 // Stability charts of the Sec. 5 preset with friction at tol 1e-8: grid time vs cells and
 // threads, and the boundary refinement on its own (its evaluations per located crossing at the
-// default --boundary-tol 1e-9 of the axis span).
+// default --boundary-tol 1e-9 of the axis span); the adaptive grid (ChartRefine::Auto) against
+// the dense one (chartRefine: arg 3 = 1 adaptive, 0 dense) with its evaluated-cell count.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -60,8 +61,31 @@ void chartBoundaries(benchmark::State& state) {
     state.counters["narrow_tongue_evaluations"] = narrow;
 }
 
+/// args: nx, ny, threads, adaptive (grid only, as chartGrid)
+void chartRefine(benchmark::State& state) {
+    static const Scene scene = presetScene("liu-parker-sec5");
+    const auto nx = static_cast<int>(state.range(0)), ny = static_cast<int>(state.range(1));
+    ThreadPoolExecutor pool(static_cast<int>(state.range(2)));
+    ChartRunControl control;
+    control.executor = &pool;
+    ChartSpec s = spec(nx, ny, false);
+    s.identifyTongues = false;
+    s.refine = state.range(3) != 0 ? ChartRefine::Auto : ChartRefine::Off;
+    double evaluated = 0;
+    for (auto _ : state) {
+        const StabilityChart c = computeStabilityChart(scene, s, control);
+        evaluated = c.computedCells;
+        benchmark::DoNotOptimize(c.cells.data());
+    }
+    state.counters["cells"] = static_cast<double>(nx) * ny;
+    state.counters["evaluated_cells"] = evaluated;
+    state.counters["evaluated_fraction"] = evaluated / (static_cast<double>(nx) * ny);
+}
+
 }  // namespace
 
+BENCHMARK(chartRefine)->Args({400, 200, 2, 1})->Args({400, 200, 2, 0})->Args({1600, 800, 2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(chartRefine)->Args({1600, 800, 2, 0})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(chartGrid)->Args({100, 50, 1})->Args({100, 50, 2})->Args({200, 100, 2})->Args({400, 200, 1})->Args({400, 200, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(chartBoundaries)->Args({400, 200, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_MAIN();

@@ -64,12 +64,13 @@ struct ChartSpec {
     /// where the grid shows none, and bisect its edges (ChartSpec boundaries; gear pairs with an
     /// fm axis only).
     bool probeNarrowTongues = true;
-    /// Off: every cell is evaluated. Auto: a coarse grid (stride <= 16 cells, at least 8
-    /// blocks per axis), blocks split where their evaluated cells disagree in verdict, where a
-    /// cell is not ok or within 100 error estimates of r = 1, where sigma changes fast, or where
-    /// a multiple-scales tongue (mean-corrected, s <= 6) narrower than a block is predicted;
-    /// the cells of the other blocks are inferred (ChartCell::inferred). Equal verdict maps are
-    /// tested on the presets and on random scenes (docs/model.md).
+    /// Off: every cell is evaluated. Auto (gear pairs with an fm axis; other charts are
+    /// evaluated in full): a coarse grid (stride <= 16 cells, at least 8 blocks per axis) and
+    /// seeds where the multiple-scales theory predicts narrow or near-existing tongues; blocks
+    /// split where their evaluated cells or seeds disagree in verdict, where a corner is not ok
+    /// or within 100 error estimates of r = 1, or where sigma changes fast; the cells of the
+    /// other blocks are inferred (ChartCell::inferred). Equal verdict maps are tested on the
+    /// presets and on random scenes; what it can miss: docs/model.md, "Adaptive charts".
     ChartRefine refine = ChartRefine::Off;
     /// Optional processing order of the parallel work units (a permutation); results do not
     /// depend on it. For tests.
