@@ -72,6 +72,10 @@ class AdaptiveGrid {
                     {i0, j0, std::min(i0 + sx, m_nx - 1), std::min(j0 + sy, m_ny - 1)});
         std::vector<int> toEvaluate;
         for (const Block& b : pending) queueCorners(b, toEvaluate);
+        // The chart's border in full (2 (nx + ny) cells): a tongue that enters the chart
+        // through it is then found there and followed inwards by the edge check, whatever the
+        // theory says (on Sec. 5 at 1600 x 800 a second-order tongue tip at the top edge).
+        queueBorder(toEvaluate);
         seedFromTheory(toEvaluate);
         evaluate(toEvaluate);
         if (stopped()) return;
@@ -145,6 +149,18 @@ class AdaptiveGrid {
                 m_queued[k] = 1;
                 out.push_back(index(i, j));
             }
+    }
+
+    void queueBorder(std::vector<int>& out) {
+        const Block all{0, 0, m_nx - 1, m_ny - 1};
+        (void)anyOnEdges(all, [&](int i, int j) {
+            const auto k = static_cast<std::size_t>(index(i, j));
+            if (!m_evaluated[k] && !m_queued[k]) {
+                m_queued[k] = 1;
+                out.push_back(index(i, j));
+            }
+            return false;
+        });
     }
 
     /// The line model of line l (fm varies along it), built once on first use.
