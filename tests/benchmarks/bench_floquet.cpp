@@ -7,6 +7,7 @@
 #include "strutt/floquet/floquet.h"
 #include "strutt/model/model.h"
 #include "strutt/scene/scene_io.h"
+#include "strutt/stability/chart.h"
 
 namespace {
 
@@ -57,6 +58,24 @@ void floquetCell(benchmark::State& state, double tol) {
     }
 }
 
+/// One cell of a chart line along fm exactly as the chart evaluates it: evaluateCell with the
+/// line's GearPairModel (built once per line), fm stepping through 1 .. 13 in 400 cells.
+void chartCell(benchmark::State& state, double tol) {
+    const auto& model = sec5Model();
+    FloquetSettings st;
+    st.tol = tol;
+    int i = 0;
+    double err = 0;
+    for (auto _ : state) {
+        const double fm = 1.0 + 12.0 * i / 399.0;
+        const ChartCell c = evaluateCell([&] { return model.periodicSystem(fm, model.defaultBlock()); }, st);
+        benchmark::DoNotOptimize(c.logSpectralRadius);
+        err = std::max(err, c.errorEstimate);
+        i = (i + 1) % 400;
+    }
+    state.counters["max_error_estimate"] = err;
+}
+
 void expm6(benchmark::State& state) {
     Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Random() * 0.5;
     for (auto _ : state) {
@@ -77,6 +96,8 @@ BENCHMARK_CAPTURE(monodromy, hsu_1e-6_friction, Method::Hsu, 1e-6, true);
 BENCHMARK_CAPTURE(monodromy, hsu_1e-4_friction, Method::Hsu, 1e-4, true);
 BENCHMARK_CAPTURE(monodromy, reference_1e-10_friction, Method::Reference, 1e-10, true);
 BENCHMARK_CAPTURE(floquetCell, auto_1e-10, 1e-10);
+BENCHMARK_CAPTURE(chartCell, tol_1e-8, 1e-8);
+BENCHMARK_CAPTURE(chartCell, tol_1e-10, 1e-10);
 BENCHMARK(expm6);
 
 BENCHMARK_MAIN();

@@ -108,12 +108,9 @@ double productWork(const PeriodicSystem& system, double s, const FloquetSettings
     return n;
 }
 
-// Up to this many sub-steps per period the series criterion's margin (its tail estimate is
-// typically 10-100x below tol) covers their sum; beyond it each series is asked for tol
-// divided by the excess, so that the sum of N sub-step errors still meets tol.
-constexpr double kStepsWithinTol = 64.0;
-constexpr double kStepTolFloor = 0.05 * detail::kEps;  // below it a series only adds terms
-constexpr int kMaxRetries = 2;
+using detail::kMaxRetries;
+using detail::kStepsWithinTol;
+using detail::kStepTolFloor;
 
 std::string sci(double v) {
     std::ostringstream os;

@@ -15,6 +15,26 @@ namespace strutt::detail {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
+constexpr int kMaxSeriesTerms = 400;
+constexpr double kTaylorStepNorm = 3.0;  ///< default ||G|| h of one Taylor sub-step
+constexpr double kExpmStepNorm = 300.0;  ///< keep exp(G h) far from overflow
+/// More pieces than this are formed by repeated squaring (exp(G h) = exp(G h / 2^k)^(2^k)):
+/// the cost is then log2 of the period, not the period (slow speeds).
+constexpr int kMaxLinearPieces = 16;
+
+// computeMonodromy (Expm): up to this many sub-steps per period the series criterion's margin
+// (its tail estimate is typically 10-100x below tol) covers their sum; beyond it each series is
+// asked for tol divided by the excess, so that the sum of N sub-step errors still meets tol.
+constexpr double kStepsWithinTol = 64.0;
+constexpr double kStepTolFloor = 0.05 * kEps;  // below it a series only adds terms
+constexpr int kMaxRetries = 2;
+
+/// Relative tail and round-off estimate of a series that stopped at term magnitudes
+/// last (index k) and previous (k - 1), with sum of term magnitudes sumAbs.
+double seriesError(double last, double previous, double sumAbs, double sumNorm, int n);
+/// ceil(normBound h / theta), at least 1, capped at 1e9.
+int subSteps(double normBound, double h, double theta);
+
 /// Balancing scale s: the state [x; x'/s] has G' = [[0, s I], [-A / s, -B]].
 double balanceScale(const PeriodicSystem& system);
 

@@ -3,213 +3,31 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include "floquet/floquet_expm.h"
-#include "floquet/floquet_internal.h"
+#include "floquet/floquet_kernels.h"
 
 namespace strutt::detail {
 namespace {
 
-constexpr int kMaxSeriesTerms = 400;
-constexpr double kTaylorStepNorm = 3.0;      // default ||G|| h of one Taylor sub-step
 constexpr double kPeanoBakerStepNorm = 1.0;  // default ||G|| h of one Peano-Baker sub-step
-constexpr double kExpmStepNorm = 300.0;      // keep exp(G h) far from overflow
 constexpr int kMaxHsuDivisions = 1 << 16;
 
 double maxAbs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 
-double binomial(int n, int k) {
-    double r = 1.0;
-    for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
-    return r;
-}
-
-/// Relative tail and round-off estimate of a series that stopped at term magnitudes
-/// last (index k) and previous (k - 1), with sum of term magnitudes sumAbs.
-double seriesError(double last, double previous, double sumAbs, double sumNorm, int n) {
-    double tail = last;
-    if (previous > 0.0) {
-        const double r = std::min(last / previous, 0.5);
-        tail = last * r / (1.0 - r);
-    }
-    const double roundoff = 2.0 * std::sqrt(static_cast<double>(n)) * kEps * sumAbs;
-    return (tail + roundoff) / std::max(sumNorm, std::numeric_limits<double>::min());
-}
-
-int subSteps(double normBound, double h, double theta) {
-    const double x = normBound * h / theta;
-    if (!(x < 1e9)) return 1000000000;
-    return std::max(1, static_cast<int>(std::ceil(x)));
-}
-
-/// Converged Taylor series of one sub-step using the second-order block structure
-/// G' = [[0, s I], [-A(tau)/s, -B]]: only the D x 2D lower block needs products.
-/// Psi_k = Phi_k h^k: P_{k+1} = s h Q_k / (k+1),
-/// Q_{k+1} = (sum_j Ahat_j P_{k-j} + Bhat Q_k) / (k+1), Ahat_j = -(h/s) A_j h^j, Bhat = -h B.
+/// The Taylor kernel (floquet_kernels.h) on the PeriodicSystem's own matrices.
 template <int D>
-struct BlockTaylor {
-    static constexpr int N = D == Eigen::Dynamic ? Eigen::Dynamic : 2 * D;
-    using MatD = Eigen::Matrix<double, D, D>;
-    using MatDN = Eigen::Matrix<double, D, N>;
-    using MatN = Eigen::Matrix<double, N, N>;
-
-    static SegmentTransition run(const PolySegment& seg, const Eigen::MatrixXd& B, double s,
-                                 const FloquetSettings& settings) {
-        const int d = static_cast<int>(B.rows());
-        const int n = 2 * d;
-        const int deg = seg.degree();
-        const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : kTaylorStepNorm;
-        const double rho = balancedNormBound(seg, B, s, seg.h);
-        const int nsub = subSteps(rho, seg.h, theta);
-        const double hs = seg.h / nsub;
-
-        SegmentTransition out;
-        MatN total = MatN::Identity(n, n);
-        double logScale = 0.0;
-        double errSum = 0.0;
-        std::vector<MatD> Ahat(static_cast<std::size_t>(deg + 1), MatD::Zero(d, d));
-        const MatD Bhat = -hs * B;
-        std::vector<MatDN> P(static_cast<std::size_t>(deg + 1), MatDN::Zero(d, n));  // ring buffer
-        MatDN Q = MatDN::Zero(d, n), Pn = Q, Qn = Q, sumP = Q, sumQ = Q;
-
-        for (int sub = 0; sub < nsub; ++sub) {
-            const double tau0 = sub * hs;
-            const std::vector<Eigen::MatrixXd> shifted =
-                tau0 == 0.0 ? seg.A : shiftedCoefficients(seg.A, tau0);
-            double hp = hs / s;
-            for (int j = 0; j <= deg; ++j) {
-                Ahat[static_cast<std::size_t>(j)] = -hp * shifted[static_cast<std::size_t>(j)];
-                hp *= hs;
-            }
-            P[0].setZero();
-            P[0].leftCols(d).setIdentity();
-            Q.setZero();
-            Q.rightCols(d).setIdentity();
-            sumP = P[0];
-            sumQ = Q;
-            double last = 1.0, previous = 0.0, sumAbs = 1.0;
-            bool converged = false;
-            int k = 0;
-            for (; k < kMaxSeriesTerms; ++k) {
-                const auto cur = static_cast<std::size_t>(k % (deg + 1));
-                const double inv = 1.0 / (k + 1);
-                Qn.noalias() = Ahat[0] * P[cur];
-                for (int j = 1; j <= deg && j <= k; ++j)
-                    Qn.noalias() += Ahat[static_cast<std::size_t>(j)] *
-                                    P[static_cast<std::size_t>((k - j) % (deg + 1))];
-                Qn.noalias() += Bhat * Q;
-                Qn *= inv;
-                Pn = (s * hs * inv) * Q;
-                const auto next = static_cast<std::size_t>((k + 1) % (deg + 1));
-                P[next] = Pn;
-                Q = Qn;
-                sumP += Pn;
-                sumQ += Qn;
-                previous = last;
-                last = std::max(Pn.cwiseAbs().maxCoeff(), Qn.cwiseAbs().maxCoeff());
-                sumAbs += last;
-                const double sumNorm = std::max(sumP.cwiseAbs().maxCoeff(), sumQ.cwiseAbs().maxCoeff());
-                if (k >= deg && last + previous <= settings.tol * sumNorm) {
-                    converged = true;
-                    ++k;
-                    break;
-                }
-            }
-            out.cost.matrixProducts += static_cast<long long>(k) * (deg + 2) / 2;  // D x 2D blocks
-            MatN phiSub(n, n);
-            phiSub.topRows(d) = sumP;
-            phiSub.bottomRows(d) = sumQ;
-            const double subNorm = phiSub.cwiseAbs().maxCoeff();
-            const double sumNorm = subNorm;
-            const double subErr = seriesError(last, previous, sumAbs, sumNorm, n);
-            if (!converged) out.status = Status::NotConverged;
-            if (nsub == 1) {
-                total = phiSub;
-                errSum = subErr;
-            } else {
-                // Forward propagation as in ScaledProduct: rel_i ||Phi_i|| ||P_{i-1}|| / ||P_i||.
-                const double before = total.cwiseAbs().maxCoeff();
-                total = phiSub * total;
-                ++out.cost.matrixProducts;
-                const double tn = total.cwiseAbs().maxCoeff();
-                errSum += subErr * std::max(1.0, subNorm * before / tn) + kEps;
-                if (tn > 1e100 || tn < 1e-100) {
-                    total /= tn;
-                    logScale += std::log(tn);
-                }
-            }
-        }
-        out.cost.steps = nsub;
-        out.phi = total;
-        out.logScale = logScale;
-        out.relError = errSum;
-        return out;
-    }
-};
-
-/// More pieces than this are formed by repeated squaring (exp(G h) = exp(G h / 2^k)^(2^k)):
-/// the cost is then log2 of the period, not the period (slow speeds).
-constexpr int kMaxLinearPieces = 16;
-
-/// exp(G h) as exp(G h 2^-k) squared k times, the running matrix kept as (matrix, log scale).
-/// Each squaring at most doubles the relative error of the step.
-template <int N>
-SegmentTransition squaredExponential(const Eigen::Matrix<double, N, N>& G, double h, int squarings) {
-    using MatN = Eigen::Matrix<double, N, N>;
-    SegmentTransition out;
-    MatN phi = expmAlMohyHigham<MatN>(G * std::ldexp(h, -squarings));
-    double logScale = 0.0;
-    for (int k = 0; k < squarings; ++k) {
-        phi = (phi * phi).eval();
-        logScale *= 2.0;
-        const double pn = phi.cwiseAbs().maxCoeff();
-        if (pn > 1e100 || pn < 1e-100) {
-            phi /= pn;
-            logScale += std::log(pn);
-        }
-    }
-    out.cost.matrixProducts = 10 + squarings;
-    out.cost.steps = squarings + 1;
-    if (!phi.allFinite()) out.status = Status::Failed;
-    out.phi = phi;
-    out.logScale = logScale;
-    out.relError = 4.0 * std::sqrt(static_cast<double>(G.rows())) * kEps * std::ldexp(1.0, squarings);
-    return out;
+SegmentTransition blockTaylorSegment(const PolySegment& seg, const Eigen::MatrixXd& B, double s,
+                                     const FloquetSettings& settings) {
+    std::vector<Eigen::MatrixXd> shifted(seg.A.size());
+    const Eigen::Matrix<double, D, D> b = B;
+    const double rho = balancedNormBound(seg, B, s, seg.h);
+    return blockTaylor<D>(seg.A, seg.degree(), seg.h, b, s, rho, settings, shifted).dynamic();
 }
 
-/// exp(G h) split into `pieces` equal steps (each an Al-Mohy-Higham exponential, see
-/// floquet_expm.h), the running product kept as (matrix, log scale).
+/// exp(G' h) for a constant segment, fixed-size for the common state sizes.
 template <int N>
-SegmentTransition piecewiseExponential(const Eigen::Matrix<double, N, N>& G, double h, int pieces) {
-    using MatN = Eigen::Matrix<double, N, N>;
-    SegmentTransition out;
-    const MatN step = expmAlMohyHigham<MatN>(G * (h / pieces));
-    out.cost.matrixProducts = 10;  // ~6-9 products + a solve, plus squarings
-    out.cost.steps = pieces;
-    MatN phi = step;
-    for (int p = 1; p < pieces; ++p) {
-        phi = step * phi;
-        const double pn = phi.cwiseAbs().maxCoeff();
-        if (pn > 1e100 || pn < 1e-100) {
-            phi /= pn;
-            out.logScale += std::log(pn);
-        }
-    }
-    out.cost.matrixProducts += pieces - 1;
-    out.phi = phi;
-    out.relError = 4.0 * std::sqrt(static_cast<double>(G.rows())) * kEps * pieces;
-    return out;
-}
-
-/// exp(G' h) for a constant segment: Pade approximant with scaling and squaring (Eigen),
-/// fixed-size for the common state sizes.
-template <int N>
-SegmentTransition constantExponential(const PolySegment& seg, const Eigen::MatrixXd& B, double s) {
-    using MatN = Eigen::Matrix<double, N, N>;
-    const MatN G = balancedFirstOrder(seg.A, B, s)[0];
-    const double rho = G.cwiseAbs().maxCoeff() * static_cast<double>(G.rows());
-    const double pieces = rho * seg.h / kExpmStepNorm;
-    if (pieces > kMaxLinearPieces) return squaredExponential<N>(G, seg.h, static_cast<int>(std::ceil(std::log2(pieces))));
-    return piecewiseExponential<N>(G, seg.h, subSteps(rho, seg.h, kExpmStepNorm));
+SegmentTransition constantSegmentExponential(const PolySegment& seg, const Eigen::MatrixXd& B, double s) {
+    const Eigen::Matrix<double, N, N> G = balancedFirstOrder(seg.A, B, s)[0];
+    return constantExponential<N>(G, seg.h).dynamic();
 }
 
 /// The sub-step count of constantExponential (exponentials plus products / squarings) over a
@@ -230,6 +48,24 @@ double subStepCount(double normBound, double h, double theta) {
 }
 
 }  // namespace
+
+/// Relative tail and round-off estimate of a series that stopped at term magnitudes
+/// last (index k) and previous (k - 1), with sum of term magnitudes sumAbs.
+double seriesError(double last, double previous, double sumAbs, double sumNorm, int n) {
+    double tail = last;
+    if (previous > 0.0) {
+        const double r = std::min(last / previous, 0.5);
+        tail = last * r / (1.0 - r);
+    }
+    const double roundoff = 2.0 * std::sqrt(static_cast<double>(n)) * kEps * sumAbs;
+    return (tail + roundoff) / std::max(sumNorm, std::numeric_limits<double>::min());
+}
+
+int subSteps(double normBound, double h, double theta) {
+    const double x = normBound * h / theta;
+    if (!(x < 1e9)) return 1000000000;
+    return std::max(1, static_cast<int>(std::ceil(x)));
+}
 
 double balanceScale(const PeriodicSystem& system) {
     double acc = 0.0;
@@ -294,17 +130,17 @@ SegmentTransition expmSegment(const PolySegment& seg, const Eigen::MatrixXd& B, 
                               const FloquetSettings& settings) {
     if (seg.isConstant()) {
         switch (B.rows()) {
-            case 1: return constantExponential<2>(seg, B, s);
-            case 3: return constantExponential<6>(seg, B, s);
-            case 5: return constantExponential<10>(seg, B, s);
-            default: return constantExponential<Eigen::Dynamic>(seg, B, s);
+            case 1: return constantSegmentExponential<2>(seg, B, s);
+            case 3: return constantSegmentExponential<6>(seg, B, s);
+            case 5: return constantSegmentExponential<10>(seg, B, s);
+            default: return constantSegmentExponential<Eigen::Dynamic>(seg, B, s);
         }
     }
     switch (B.rows()) {
-        case 1: return BlockTaylor<1>::run(seg, B, s, settings);
-        case 3: return BlockTaylor<3>::run(seg, B, s, settings);
-        case 5: return BlockTaylor<5>::run(seg, B, s, settings);
-        default: return BlockTaylor<Eigen::Dynamic>::run(seg, B, s, settings);
+        case 1: return blockTaylorSegment<1>(seg, B, s, settings);
+        case 3: return blockTaylorSegment<3>(seg, B, s, settings);
+        case 5: return blockTaylorSegment<5>(seg, B, s, settings);
+        default: return blockTaylorSegment<Eigen::Dynamic>(seg, B, s, settings);
     }
 }
 

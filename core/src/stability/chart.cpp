@@ -459,7 +459,8 @@ Scene stabilityInputs(const Scene& scene) {
 ChartCell evaluateCell(const std::function<PeriodicSystem()>& makeSystem, const FloquetSettings& settings) {
     ChartCell c;
     try {
-        const FloquetResult r = computeFloquet(makeSystem(), settings);
+        // The fast path (equal to computeFloquet to within the error estimate, floquet.h).
+        const FloquetSummary r = computeFloquetSummary(makeSystem(), settings);
         c.logSpectralRadius = r.logSpectralRadius;
         c.floquetExponent = r.floquetExponent;
         c.errorEstimate = r.errorEstimate;

@@ -158,6 +158,27 @@ struct MonodromyFactors {
 [[nodiscard]] FloquetResult computeFloquet(const PeriodicSystem& system,
                                            const FloquetSettings& settings);
 
+/// What one chart cell needs of a Floquet analysis: r, sigma, the error estimate of r, the
+/// verdict and the status (no multipliers, no messages, no split path).
+struct FloquetSummary {
+    Status status = Status::Ok;
+    double logSpectralRadius = 0.0;
+    double floquetExponent = 0.0;
+    double errorEstimate = 0.0;   ///< as FloquetResult::errorEstimate
+    double monodromyError = 0.0;  ///< as FloquetResult::monodromyError
+    Verdict verdict = Verdict::Marginal;
+};
+[[nodiscard]] FloquetSummary summaryOf(const FloquetResult& result);
+
+/// The chart cells' fast path (floquet/floquet_cell.cpp): computeFloquet's work bound,
+/// monodromy and dominant-multiplier analysis with fixed-size kernels and no heap allocation
+/// for the 2-, 6- and 10-state systems of Hill scenes and gear pairs, method Auto / Expm. Other
+/// methods and sizes go through summaryOf(computeFloquet(..)), which stays the reference: the
+/// results agree with it to within the error estimate (tests/core/floquet/test_floquet_cell.cpp).
+/// The split-multiplier path is skipped: it never changes r, its estimate or the verdict.
+[[nodiscard]] FloquetSummary computeFloquetSummary(const PeriodicSystem& system,
+                                                   const FloquetSettings& settings);
+
 /// The scene's system at fm (gear pair; Hill scenes ignore fm), then computeFloquet.
 [[nodiscard]] FloquetResult computeFloquet(const Scene& scene, double fm,
                                            const FloquetSettings& settings);

@@ -1,0 +1,332 @@
+// The chart cells' fast path, computeFloquetSummary (floquet.h): the computation of
+// computeFloquet with Method Expm -- the work bound of estimateMonodromyWork, the passes and
+// retries of computeMonodromy, the dominant multiplier of analyzeMonodromy with its error
+// estimate -- on fixed-size copies of the system (D = 1, 3, 5 degrees of freedom):
+//   - no heap allocation: segment coefficients, products and the LU of the condition estimate
+//     are fixed-size Eigen types;
+//   - each segment's norm bound is formed once and serves the work estimate, the sub-step
+//     count and the split estimate (computeFloquet forms it five times);
+//   - only the near-dominant multipliers get a condition number (as analyzeMonodromy), no
+//     sorted multiplier list, no messages, no split path (it never changes r, its estimate or
+//     the verdict: withSplitMultipliers keeps the dominant multiplier of the formed product).
+// The segment kernels are those of the reference (floquet_kernels.h, same arithmetic); the
+// results differ from computeFloquet only by the round-off of the fixed-size outer products
+// and LU (tests/core/floquet/test_floquet_cell.cpp).
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include "floquet/floquet_kernels.h"
+#include "strutt/floquet/floquet.h"
+
+namespace strutt {
+namespace {
+
+using detail::kEps;
+
+constexpr int kMaxSegments = 32;
+constexpr int kMaxDegree = 7;  // deg + 1 <= blockTaylor's fixed ring
+
+template <int D>
+struct FixedSegment {
+    using MatD = Eigen::Matrix<double, D, D>;
+    double h = 0.0;
+    int deg = 0;
+    bool constant = true;
+    std::array<MatD, kMaxDegree + 1> A;
+    std::array<double, kMaxDegree + 1> norms{};  ///< ||A_j||_inf, as balancedNormBound forms it
+    double maxA0 = 0.0;                          ///< max |A_0 (i, j)|
+};
+
+template <int D>
+struct FixedSystem {
+    Eigen::Matrix<double, D, D> B;
+    double bNorm = 0.0;  ///< ||B||_inf
+    double bMax = 0.0;   ///< max |B(i, j)|
+    double s = 1.0;      ///< balanceScale
+    int count = 0;
+    std::array<FixedSegment<D>, kMaxSegments> segs;
+
+    /// balancedNormBound(seg, B, s, h), from the stored norms (same arithmetic).
+    [[nodiscard]] double normBound(const FixedSegment<D>& g, double h) const {
+        double a = 0.0, hp = 1.0;
+        for (int j = 0; j <= g.deg; ++j) {
+            a += g.norms[static_cast<std::size_t>(j)] * hp;
+            hp *= h;
+        }
+        return std::max(s, a / s + bNorm);
+    }
+};
+
+/// Copies the system into fixed storage; false when it does not fit (then the reference runs).
+template <int D>
+bool load(const PeriodicSystem& system, FixedSystem<D>& fs) {
+    if (system.dofs != D || system.B.rows() != D || system.B.cols() != D ||
+        system.segments.size() > static_cast<std::size_t>(kMaxSegments) || system.segments.empty())
+        return false;
+    fs.B = system.B;
+    fs.bNorm = system.B.cwiseAbs().rowwise().sum().maxCoeff();
+    fs.bMax = system.B.cwiseAbs().maxCoeff();
+    double acc = 0.0;
+    fs.count = static_cast<int>(system.segments.size());
+    for (int i = 0; i < fs.count; ++i) {
+        const PolySegment& seg = system.segments[static_cast<std::size_t>(i)];
+        FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
+        if (seg.A.empty() || seg.degree() > kMaxDegree) return false;
+        g.h = seg.h;
+        g.deg = seg.degree();
+        g.constant = seg.isConstant();
+        for (int j = 0; j <= g.deg; ++j) {
+            const Eigen::MatrixXd& Aj = seg.A[static_cast<std::size_t>(j)];
+            if (Aj.rows() != D || Aj.cols() != D) return false;
+            g.A[static_cast<std::size_t>(j)] = Aj;
+            g.norms[static_cast<std::size_t>(j)] = Aj.cwiseAbs().rowwise().sum().maxCoeff();
+        }
+        g.maxA0 = seg.A[0].cwiseAbs().maxCoeff();
+        acc = std::max(acc, g.norms[0]);  // balanceScale
+    }
+    const double s = std::sqrt(acc);
+    fs.s = s > 0 && std::isfinite(s) ? s : 1.0;
+    return true;
+}
+
+/// segmentWork (Expm) of a segment over a length h, from the fixed data.
+template <int D>
+double segmentWork(const FixedSystem<D>& fs, const FixedSegment<D>& g, double h, double theta) {
+    if (g.constant) {  // constantExponentialWork
+        double maxCoeff = std::max(fs.s, g.maxA0 / fs.s);
+        maxCoeff = std::max(maxCoeff, fs.bMax);
+        const double rho = maxCoeff * 2.0 * static_cast<double>(D);
+        const double pieces = rho * h / detail::kExpmStepNorm;
+        if (!(pieces <= detail::kMaxLinearPieces))
+            return std::isfinite(pieces) ? std::ceil(std::log2(pieces)) + 1.0 : 1e300;
+        return std::max(1.0, std::ceil(pieces));
+    }
+    const double x = fs.normBound(g, h) * h / theta;  // subStepCount
+    return std::isfinite(x) ? std::max(1.0, std::ceil(x)) : 1e300;
+}
+
+/// ScaledProduct with a fixed-size matrix (same arithmetic).
+template <int N>
+struct FixedProduct {
+    Eigen::Matrix<double, N, N> phi = Eigen::Matrix<double, N, N>::Identity();
+    double logScale = 0.0;
+    double relError = 0.0;
+
+    void leftMultiply(const detail::FixedTransition<N>& t) {
+        const double before = std::log(phi.cwiseAbs().maxCoeff()) + logScale;
+        phi = (t.phi * phi).eval();
+        logScale += t.logScale;
+        const double pn = phi.cwiseAbs().maxCoeff();
+        if (pn > 1e100 || pn < 1e-100) {
+            phi /= pn;
+            logScale += std::log(pn);
+        }
+        const double after = std::log(phi.cwiseAbs().maxCoeff()) + logScale;
+        const double segNorm = std::log(t.phi.cwiseAbs().maxCoeff()) + t.logScale;
+        const double amplification = std::exp(std::min(segNorm + before - after, 700.0));
+        relError = relError + t.relError * std::max(amplification, 1.0) + kEps;
+    }
+};
+
+template <int N>
+struct FixedMonodromy {
+    Eigen::Matrix<double, N, N> phi;
+    double logScale = 0.0;
+    double errorEstimate = 0.0;
+    Status status = Status::Ok;
+};
+
+/// computeMonodromy (Expm) on the fixed system; work = its productWork.
+template <int D>
+FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings& settings,
+                                double work) {
+    constexpr int N = 2 * D;
+    using MatN = Eigen::Matrix<double, N, N>;
+    using Coeffs = std::array<Eigen::Matrix<double, D, D>, kMaxDegree + 1>;
+    FloquetSettings step = settings;
+    if (work > detail::kStepsWithinTol)
+        step.tol = std::max(settings.tol * detail::kStepsWithinTol / work, detail::kStepTolFloor);
+    FixedMonodromy<N> out;
+    Coeffs shifted;
+    auto pass = [&](const FloquetSettings& st) {
+        FixedProduct<N> product;
+        out.status = Status::Ok;
+        for (int i = 0; i < fs.count; ++i) {
+            const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
+            detail::FixedTransition<N> t;
+            if (g.constant) {
+                MatN G = MatN::Zero();
+                G.template topRightCorner<D, D>().setIdentity();
+                G.template topRightCorner<D, D>() *= fs.s;
+                G.template bottomLeftCorner<D, D>() = -g.A[0] / fs.s;
+                G.template bottomRightCorner<D, D>() = -fs.B;
+                t = detail::constantExponential<N>(G, g.h);
+            } else {
+                t = detail::blockTaylor<D>(g.A, g.deg, g.h, fs.B, fs.s, fs.normBound(g, g.h), st,
+                                           shifted);
+            }
+            product.leftMultiply(t);
+            if (t.status != Status::Ok) out.status = t.status;
+        }
+        out.phi = product.phi;
+        out.logScale = product.logScale;
+        out.errorEstimate = product.relError;
+    };
+    pass(step);
+    // computeMonodromy's retries, same conditions.
+    double previous = std::numeric_limits<double>::infinity();
+    for (int retry = 0; retry < detail::kMaxRetries && settings.tol > 1e3 * kEps &&
+                        !(out.errorEstimate <= settings.tol) && step.tol > detail::kStepTolFloor &&
+                        std::isfinite(out.errorEstimate) && out.errorEstimate < 0.5 * previous;
+         ++retry) {
+        previous = out.errorEstimate;
+        step.tol =
+            std::max(step.tol * 0.25 * settings.tol / out.errorEstimate, detail::kStepTolFloor);
+        pass(step);
+    }
+    if (!out.phi.allFinite())
+        out.status = Status::Failed;
+    else if (out.status != Status::NotConverged && !(out.errorEstimate <= settings.tol))
+        out.status = Status::NotConverged;
+    return out;
+}
+
+/// eigenvalueCondition of floquet.cpp with a fixed-size complex LU (same iteration).
+template <int N>
+double eigenvalueCondition(const Eigen::Matrix<double, N, N>& phi, double phiNorm,
+                           std::complex<double> lambda) {
+    using MatC = Eigen::Matrix<std::complex<double>, N, N>;
+    using VecC = Eigen::Matrix<std::complex<double>, N, 1>;
+    const std::complex<double> shift =
+        lambda + std::complex<double>(1.0, 0.7) * (1e-10 * (std::abs(lambda) + phiNorm * 1e-6));
+    const MatC A = phi.template cast<std::complex<double>>() - shift * MatC::Identity();
+    const Eigen::PartialPivLU<MatC> lu(A);
+    VecC x, y;
+    for (int i = 0; i < N; ++i)  // a fixed, generic start vector
+        x(i) = y(i) = std::complex<double>(1.0 + 0.37 * static_cast<double>(i),
+                                           0.11 * static_cast<double>(i * i % 7));
+    for (int it = 0; it < 2; ++it) {
+        x = lu.solve(x);
+        x.normalize();
+        y = lu.adjoint().solve(y);
+        y.normalize();
+    }
+    if (!x.allFinite() || !y.allFinite()) return std::numeric_limits<double>::infinity();
+    const double overlap = std::abs(y.dot(x));
+    return overlap > 0 ? 1.0 / overlap : std::numeric_limits<double>::infinity();
+}
+
+FloquetSummary failed() {
+    FloquetSummary out;
+    out.status = Status::Failed;
+    out.verdict = Verdict::Marginal;
+    out.logSpectralRadius = out.floquetExponent = std::numeric_limits<double>::quiet_NaN();
+    out.errorEstimate = std::numeric_limits<double>::infinity();
+    return out;
+}
+
+/// analyzeMonodromy's r, sigma, estimate and verdict.
+template <int N>
+FloquetSummary analyze(const FixedMonodromy<N>& mono, double period) {
+    if (mono.status == Status::Failed || !mono.phi.allFinite()) {
+        FloquetSummary out = failed();
+        out.monodromyError = mono.errorEstimate;
+        return out;
+    }
+    FloquetSummary out;
+    out.status = mono.status;
+    out.monodromyError = mono.errorEstimate;
+    const Eigen::Matrix<std::complex<double>, N, 1> lambda =
+        Eigen::EigenSolver<Eigen::Matrix<double, N, N>>(mono.phi, false).eigenvalues();
+    double rScaled = 0.0;
+    for (int i = 0; i < N; ++i) rScaled = std::max(rScaled, std::abs(lambda(i)));
+    out.logSpectralRadius =
+        (rScaled > 0 ? std::log(rScaled) : -std::numeric_limits<double>::infinity()) +
+        mono.logScale;
+    out.floquetExponent = out.logSpectralRadius / period;
+    // First-order perturbation kappa ||dPhi|| of every multiplier of (nearly) the largest
+    // modulus, capped by the Jordan-block bound (analyzeMonodromy).
+    const double eps = std::max(mono.errorEstimate, N * kEps);
+    const double phiNorm = mono.phi.norm();
+    const double dPhi = eps * phiNorm;
+    const double jordan = std::sqrt(eps) * phiNorm;
+    double err = 0.0;
+    for (int i = 0; i < N; ++i) {
+        if (rScaled - std::abs(lambda(i)) > jordan) continue;
+        err = std::max(
+            err, std::min(eigenvalueCondition<N>(mono.phi, phiNorm, lambda(i)) * dPhi, jordan));
+    }
+    const double relErr = rScaled > 0 ? err / rScaled : std::numeric_limits<double>::infinity();
+    const bool representable = !(out.logSpectralRadius > 709.0 || out.logSpectralRadius < -745.0);
+    out.errorEstimate = representable ? relErr * std::exp(out.logSpectralRadius) : relErr;
+    const double lo = relErr < 1.0 ? out.logSpectralRadius + std::log1p(-relErr)
+                                   : -std::numeric_limits<double>::infinity();
+    const double hi = out.logSpectralRadius + std::log1p(relErr);
+    out.verdict = lo > 0.0 ? Verdict::Unstable : hi < 0.0 ? Verdict::Stable : Verdict::Marginal;
+    return out;
+}
+
+template <int D>
+std::optional<FloquetSummary> fastSummary(const PeriodicSystem& system,
+                                          const FloquetSettings& settings) {
+    FixedSystem<D> fs;
+    if (!load(system, fs)) return std::nullopt;
+    // estimateMonodromyWork: the period's product, and the factored product the split path
+    // may need (segments cut to ||G'|| h <= 2, at most 1e5 pieces each).
+    const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : detail::kTaylorStepNorm;
+    double work = 0.0, split = 0.0;
+    for (int i = 0; i < fs.count; ++i) {
+        const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
+        work += segmentWork(fs, g, g.h, theta);
+    }
+    for (int i = 0; i < fs.count; ++i) {
+        const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
+        const double x = fs.normBound(g, g.h) * g.h / 2.0;
+        const double k = std::isfinite(x) ? std::clamp(std::ceil(x), 1.0, 1e5) : 1e5;
+        split += k * segmentWork(fs, g, g.h / k, theta);
+    }
+    if (!(work + split <= settings.maxSteps)) return failed();
+    return analyze<2 * D>(monodromy(fs, settings, work), system.period);
+}
+
+}  // namespace
+
+FloquetSummary summaryOf(const FloquetResult& r) {
+    FloquetSummary out;
+    out.status = r.status;
+    out.logSpectralRadius = r.logSpectralRadius;
+    out.floquetExponent = r.floquetExponent;
+    out.errorEstimate = r.errorEstimate;
+    out.monodromyError = r.monodromyError;
+    out.verdict = r.verdict;
+    return out;
+}
+
+FloquetSummary computeFloquetSummary(const PeriodicSystem& system,
+                                     const FloquetSettings& settings) {
+    if (const auto errors = settings.validate(); !errors.empty())
+        throw std::invalid_argument(formatErrors(errors));
+    std::optional<FloquetSummary> fast;
+    if (settings.method == Method::Auto || settings.method == Method::Expm) {
+        switch (system.dofs) {
+            case 1:
+                fast = fastSummary<1>(system, settings);
+                break;
+            case 3:
+                fast = fastSummary<3>(system, settings);
+                break;
+            case 5:
+                fast = fastSummary<5>(system, settings);
+                break;
+            default:
+                break;
+        }
+    }
+    return fast ? *fast : summaryOf(computeFloquet(system, settings));
+}
+
+}  // namespace strutt
