@@ -121,6 +121,16 @@ GearPairModel::GearPairModel(const Scene& scene) : m_scene(scene) {
         for (int n = 0; n < 5; ++n) d(n) = 2.0 * scene.damping.zeta * m_modes.omega[n];
         m_C = m_M * m_modes.shapes * d.asDiagonal() * m_modes.shapes.transpose() * m_M;
     }
+    // K + L of Eq. (13) = K_b + k_m e e^T + L_m e_u e^T + L_mu (e_x2 - e_x1) e^T.
+    const Eigen::VectorXd e = deflectionVector();
+    m_Emesh = e * e.transpose();
+    m_Fmoment = unit(kU) * e.transpose();
+    m_Hforce = (unit(kX2) - unit(kX1)) * e.transpose();
+    m_Kb.setZero();
+    m_Kb.diagonal() << 0.0, m_scene.pinion.kx, m_scene.pinion.ky, m_scene.gear.kx, m_scene.gear.ky;
+    m_mInv = m_M.diagonal().cwiseInverse();
+    const double mu = effectiveMu();
+    for (const MeshSegment& seg : m_waveform.segments) m_polynomials.push_back(meshPolynomials(seg, m_geometry, mu));
 }
 
 Block GearPairModel::defaultBlock() const {
@@ -142,46 +152,43 @@ PeriodicSystem GearPairModel::periodicSystem(double fm, Block block) const {
     if (block == Block::Full && !m_scene.effects.translations)
         throw std::invalid_argument("periodicSystem: Block::Full needs effects.translations");
     static const char* kNames[5] = {"u", "x1", "y1", "x2", "y2"};
-    const std::vector<int> idx = blockDofs(block);
-    const int n = static_cast<int>(idx.size());
+    static constexpr int kRotational[3] = {kU, kY1, kY2}, kFull[5] = {kU, kX1, kY1, kX2, kY2};
+    const int* idx = block == Block::Rotational ? kRotational : kFull;
+    const int n = block == Block::Rotational ? 3 : 5;
     const double T = 1.0 / fm;
 
     PeriodicSystem sys;
     sys.dofs = n;
     sys.period = T;
-    for (int i : idx) sys.dofNames.emplace_back(kNames[i]);
-    const Eigen::VectorXd mInv = m_M.diagonal().cwiseInverse();
-    auto restrict = [&](const Eigen::MatrixXd& full) {
-        Eigen::MatrixXd out(n, n);
-        for (int a = 0; a < n; ++a)
-            for (int b = 0; b < n; ++b) out(a, b) = mInv(idx[a]) * full(idx[a], idx[b]);
-        return out;
-    };
-    sys.B = restrict(m_C);
+    for (int a = 0; a < n; ++a) sys.dofNames.emplace_back(kNames[idx[a]]);
+    sys.B.resize(n, n);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) sys.B(a, b) = m_mInv(idx[a]) * m_C(idx[a], idx[b]);
 
-    // K + L of Eq. (13) = K_b + k_m e e^T + L_m e_u e^T + L_mu (e_x2 - e_x1) e^T.
-    const Eigen::VectorXd e = deflectionVector();
-    const Eigen::MatrixXd Emesh = e * e.transpose();
-    const Eigen::MatrixXd Fmoment = unit(kU) * e.transpose();
-    const Eigen::MatrixXd Hforce = (unit(kX2) - unit(kX1)) * e.transpose();
-    Eigen::MatrixXd Kb = Eigen::MatrixXd::Zero(5, 5);
-    Kb.diagonal() << 0.0, m_scene.pinion.kx, m_scene.pinion.ky, m_scene.gear.kx, m_scene.gear.ky;
-    const double mu = effectiveMu();
-
-    for (const MeshSegment& seg : m_waveform.segments) {
-        const MeshPolynomials poly = meshPolynomials(seg, m_geometry, mu);
+    // A_j = M^-1 (K + L)_j restricted to the block: the mesh polynomials (prepared per model)
+    // times T^-j, elementwise in the order (km E + Lm F) + Lmu H (+ K_b for j = 0).
+    sys.segments.reserve(m_waveform.segments.size());
+    for (std::size_t si = 0; si < m_waveform.segments.size(); ++si) {
+        const MeshPolynomials& poly = m_polynomials[si];
         PolySegment ps;
-        ps.h = seg.length() * T;
+        ps.h = m_waveform.segments[si].length() * T;
         int degree = 0;
         for (int j = 0; j < 3; ++j)
             if (poly.km[j] != 0.0 || poly.Lm[j] != 0.0 || (block == Block::Full && poly.Lmu[j] != 0.0))
                 degree = j;
+        ps.A.reserve(static_cast<std::size_t>(degree + 1));
         for (int j = 0; j <= degree; ++j) {
             const double scale = std::pow(T, -j);  // d/d(phase) -> d/dt
-            Eigen::MatrixXd K = (poly.km[j] * scale) * Emesh + (poly.Lm[j] * scale) * Fmoment +
-                                (poly.Lmu[j] * scale) * Hforce;
-            if (j == 0) K += Kb;
-            ps.A.push_back(restrict(K));
+            const double cm = poly.km[j] * scale, cf = poly.Lm[j] * scale, ch = poly.Lmu[j] * scale;
+            Eigen::MatrixXd A(n, n);
+            for (int a = 0; a < n; ++a)
+                for (int b = 0; b < n; ++b) {
+                    const int ia = idx[a], ib = idx[b];
+                    double k = cm * m_Emesh(ia, ib) + cf * m_Fmoment(ia, ib) + ch * m_Hforce(ia, ib);
+                    if (j == 0) k += m_Kb(ia, ib);
+                    A(a, b) = m_mInv(ia) * k;
+                }
+            ps.A.push_back(std::move(A));
         }
         sys.segments.push_back(std::move(ps));
     }

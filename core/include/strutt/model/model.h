@@ -66,6 +66,12 @@ private:
     MeshWaveform m_waveform;
     ModalData m_modes;
     Eigen::MatrixXd m_M, m_C, m_Kbar;
+    // The fm-independent parts of periodicSystem, prepared once per model (a chart line along
+    // fm shares one model): the mesh polynomials of each waveform segment and the constant
+    // matrices of Eq. (13), K_b, e e^T, e_u e^T, (e_x2 - e_x1) e^T, and diag(M)^-1.
+    std::vector<MeshPolynomials> m_polynomials;
+    Eigen::Matrix<double, 5, 5> m_Kb, m_Emesh, m_Fmoment, m_Hforce;
+    Eigen::Matrix<double, 5, 1> m_mInv;
 };
 
 /// Modal analysis of a gear-pair scene (Eq. 14, 32).
