@@ -6,12 +6,14 @@
 //     are fixed-size Eigen types;
 //   - each segment's norm bound is formed once and serves the work estimate, the sub-step
 //     count and the split estimate (computeFloquet forms it five times);
-//   - only the near-dominant multipliers get a condition number (as analyzeMonodromy), no
-//     sorted multiplier list, no messages, no split path (it never changes r, its estimate or
-//     the verdict: withSplitMultipliers keeps the dominant multiplier of the formed product).
+//   - only the near-dominant multipliers get a condition number (as analyzeMonodromy), one
+//     per complex-conjugate pair; no sorted multiplier list, no messages, no split path (it
+//     never changes r, its estimate or the verdict: withSplitMultipliers keeps the dominant
+//     multiplier of the formed product).
 // The segment kernels are those of the reference (floquet_kernels.h, same arithmetic); the
 // results differ from computeFloquet only by the round-off of the fixed-size outer products
-// and LU (tests/core/floquet/test_floquet_cell.cpp).
+// and LU, and the estimate by the one condition number per pair
+// (tests/core/floquet/test_floquet_cell.cpp).
 #include <array>
 #include <cmath>
 #include <complex>
@@ -257,6 +259,10 @@ FloquetSummary analyze(const FixedMonodromy<N>& mono, double period) {
     double err = 0.0;
     for (int i = 0; i < N; ++i) {
         if (rScaled - std::abs(lambda(i)) > jordan) continue;
+        // Phi is real: the conjugate of a complex multiplier has the conjugate eigenvectors and
+        // so the same condition number; the EigenSolver returns both members of a pair, so the
+        // one with Im < 0 is skipped (analyzeMonodromy estimates both, equal to ~1e-9).
+        if (lambda(i).imag() < 0.0) continue;
         err = std::max(
             err, std::min(eigenvalueCondition<N>(mono.phi, phiNorm, lambda(i)) * dPhi, jordan));
     }
