@@ -76,6 +76,22 @@ void chartCell(benchmark::State& state, double tol) {
     state.counters["max_error_estimate"] = err;
 }
 
+/// A whole chart line per iteration (the same 400 cells as chartCell), so that callgrind's
+/// count per evaluateCell call is the line's exact average (chartCell stops mid-line).
+void chartLine(benchmark::State& state, double tol) {
+    const auto& model = sec5Model();
+    FloquetSettings st;
+    st.tol = tol;
+    for (auto _ : state) {
+        for (int i = 0; i < 400; ++i) {
+            const double fm = 1.0 + 12.0 * i / 399.0;
+            const ChartCell c = evaluateCell([&] { return model.periodicSystem(fm, model.defaultBlock()); }, st);
+            benchmark::DoNotOptimize(c.logSpectralRadius);
+        }
+    }
+    state.counters["us_per_cell"] = benchmark::Counter(400 * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void expm6(benchmark::State& state) {
     Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Random() * 0.5;
     for (auto _ : state) {
@@ -98,6 +114,8 @@ BENCHMARK_CAPTURE(monodromy, reference_1e-10_friction, Method::Reference, 1e-10,
 BENCHMARK_CAPTURE(floquetCell, auto_1e-10, 1e-10);
 BENCHMARK_CAPTURE(chartCell, tol_1e-8, 1e-8);
 BENCHMARK_CAPTURE(chartCell, tol_1e-10, 1e-10);
+BENCHMARK_CAPTURE(chartLine, tol_1e-8, 1e-8)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(chartLine, tol_1e-10, 1e-10)->Unit(benchmark::kMillisecond);
 BENCHMARK(expm6);
 
 BENCHMARK_MAIN();
