@@ -14,6 +14,9 @@ add_library(strutt_ui
   src/plots/decimate.cpp
   src/plots/plot_axis.cpp
   src/plots/plot_chart.cpp
+  src/plots/contact_shading_item.cpp
+  src/plots/campbell_marks_item.cpp
+  src/plots/plot_stack.cpp
   src/plots/plot_data.cpp
   src/plots/plot_render.cpp
   src/plots/plot_style.cpp

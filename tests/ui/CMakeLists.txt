@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 add_executable(strutt_ui_tests
   test_main.cpp
   plots/test_plot_chart.cpp
+  plots/test_plot_items.cpp
   stability/test_chart_render.cpp
   stability/test_chart_geometry.cpp
   stability/test_chart_view.cpp
@@ -16,6 +17,8 @@ add_executable(strutt_ui_tests
   views/test_mesh_view_gears.cpp
   window/test_session.cpp
   views/test_views.cpp
+  views/test_response_view.cpp
+  views/test_sweep_view.cpp
   window/test_result_views.cpp
   window/test_trust.cpp
   window/test_trust_small.cpp

@@ -46,7 +46,9 @@ public:
     }
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
         const auto& items = m_chart->legendItems();
-        const QRectF b = box();
+        // The corner search maps up to 4,000 drawn points: once per layout, not per paint.
+        if (!m_boxValid) m_box = box(), m_boxValid = true;
+        const QRectF b = m_box;
         if (b.isEmpty()) return;
         p->save();
         p->setRenderHint(QPainter::Antialiasing);
@@ -84,6 +86,7 @@ public:
     }
     void setPreferLeft(bool left) { m_left = left; }
     void refresh() {
+        m_boxValid = false;
         prepareGeometryChange();
         update();
     }
@@ -92,6 +95,8 @@ private:
     PlotChart* m_chart;
     bool m_left = false;
     mutable double m_textWidth = 0;
+    QRectF m_box;
+    bool m_boxValid = false;
 };
 
 namespace {
@@ -300,6 +305,12 @@ QGraphicsSimpleTextItem* PlotChart::addTopLabel(double x, const QString& text, c
     });
     m_placers.back()();
     return item;
+}
+
+void PlotChart::addPlacer(std::function<void()> place) {
+    if (isMessage() || !place) return;
+    m_placers.push_back(std::move(place));
+    m_placers.back()();
 }
 
 void PlotChart::placeItems() {

@@ -62,6 +62,9 @@ public:
                                      const QColor& color = Qt::black);
     /// Text at the top of the plot beside a vertical line at data x ("2fm").
     QGraphicsSimpleTextItem* addTopLabel(double x, const QString& text, const QColor& color);
+    /// Calls place now and after every change of the plot area or of either axis' range: for
+    /// items the caller places itself (labels in rows, labels where a ray leaves the plot).
+    void addPlacer(std::function<void()> place);
 
     /// The boxed legend, in the plot corner that hides the fewest drawn points (ties: top right,
     /// or top left when preferLeft).

@@ -12,9 +12,17 @@
 #include <complex>
 #include <numbers>
 
-#include "plots/view_canvas.h"
+#include <QGraphicsSimpleTextItem>
+#include <memory>
+
 #include "jobs/view_job.h"
-#include "plots/view_plot.h"
+#include "plots/chart_ticks.h"
+#include "plots/contact_shading_item.h"
+#include "plots/plot_chart.h"
+#include "plots/plot_render.h"
+#include "plots/plot_stack.h"
+#include "plots/plot_style.h"
+#include "strutt/ui/plots/plot_view.h"
 
 namespace strutt::ui {
 namespace {
@@ -68,6 +76,34 @@ QVector<double> hannSpectrum(const std::vector<double>& x, int bins) {
     return out;
 }
 
+/// Engineering scales of the transient plot: time and the signal.
+struct TimeScales {
+    detail::UnitScale t, x;
+};
+
+TimeScales timeScales(const ResponseView::Run& run, int s) {
+    if (run.scene.units != Units::SI) return {};
+    double maxAbs = 0, tMax = 0;
+    for (const auto& p : run.response.samples) maxAbs = std::max(maxAbs, std::abs(value(p, s))), tMax = std::max(tMax, p.t);
+    return {detail::unitScale(tMax), detail::unitScale(maxAbs)};
+}
+
+detail::UnitScale spectrumScale(const ResponseView::Run& run, int s) {
+    if (run.scene.units != Units::SI || s >= run.spectra.size()) return {};
+    double peak = 0;
+    for (double v : run.spectra[s]) peak = std::max(peak, v);
+    return detail::unitScale(peak);
+}
+
+/// The number shown in a read-out: 6 significant digits, locale independent.
+QString readoutNumber(double v) { return QString::number(v, 'g', 6); }
+
+/// "(ms)" of "time t (ms)": the unit in an axis title.
+QString unitOf(const QString& axisTitle) {
+    const qsizetype open = axisTitle.lastIndexOf('(');
+    return open >= 0 ? axisTitle.mid(open + 1).chopped(1) : QString();
+}
+
 QString lengthUnit(const Scene& scene, const detail::UnitScale& u) {
     return scene.units == Units::SI ? u.prefix + QStringLiteral("m") : QStringLiteral("dimensionless");
 }
@@ -101,8 +137,21 @@ ResponseView::ResponseView(QWidget* parent) : QWidget(parent), m_job(new detail:
     connect(m_cancel, &QPushButton::clicked, this, &ResponseView::cancel);
     bar->addWidget(m_cancel);
     layout->addLayout(bar);
-    m_canvas = new detail::ViewCanvas([this](QPainter& p, const QRectF& r) { paintExport(p, r); }, this);
-    layout->addWidget(m_canvas, 1);
+    // Transient over spectrum, 60 : 40 as the export paints them.
+    m_timeView = new PlotView(this);
+    m_timeView->setObjectName(QStringLiteral("responseTimePlot"));
+    m_spectrumView = new PlotView(this);
+    m_spectrumView->setObjectName(QStringLiteral("responseSpectrumPlot"));
+    m_timeView->setMinimumSize(320, 160);
+    m_spectrumView->setMinimumSize(320, 110);
+    layout->addWidget(m_timeView, 6);
+    layout->addWidget(m_spectrumView, 4);
+    // Read-outs: the nearest sample in time (binary search in the full record), the nearest bin.
+    m_timeView->setReadout([this](const detail::PlotChart& chart, QPointF v) { return timeReadout(chart, v); });
+    m_spectrumView->setReadout([this](const detail::PlotChart& chart, QPointF v) { return spectrumReadout(chart, v); });
+    for (PlotView* view : {m_timeView, m_spectrumView})
+        connect(view, &PlotView::exportRequested, this, &ResponseView::exportRequested);
+    rebuildCharts(false);
 }
 
 ResponseView::~ResponseView() { delete m_job; }
@@ -114,7 +163,7 @@ void ResponseView::setSignal(Signal signal) {
     m_signal = signal;
     const int index = m_signalBox->findData(static_cast<int>(signal));
     if (index >= 0 && index != m_signalBox->currentIndex()) m_signalBox->setCurrentIndex(index);
-    m_canvas->update();
+    rebuildCharts(true);
 }
 
 ResponseSpec ResponseView::specFor(const Scene& /*scene*/, double fm, double periods) const {
@@ -134,7 +183,7 @@ void ResponseView::setRunning(bool running) {
 void ResponseView::refresh() {
     m_status->setText(m_message);
     m_status->setToolTip(m_message);
-    m_canvas->update();
+    rebuildCharts(false);
 }
 
 void ResponseView::showTransient(const Scene& scene, double fm, double periods) {
@@ -208,26 +257,95 @@ void ResponseView::cancel() {
     refresh();
 }
 
-void ResponseView::paintExport(QPainter& painter, const QRectF& target) const {
-    if (!m_run) {
-        detail::paintMessage(painter, target, m_message);
-        return;
-    }
-    const double split = target.height() * 0.6;
-    paintTime(painter, QRectF(target.left(), target.top(), target.width(), split));
-    paintSpectrum(painter, QRectF(target.left(), target.top() + split, target.width(), target.height() - split));
+QString ResponseView::timeReadout(const detail::PlotChart& chart, QPointF v) const {
+    if (!m_run || m_run->response.samples.empty() || chart.isMessage()) return {};
+    const auto& samples = m_run->response.samples;
+    const int s = static_cast<int>(m_signal);
+    // Nearest sample in time: samples are in ascending t.
+    const double t = v.x() * m_scales[0];
+    auto it = std::lower_bound(samples.begin(), samples.end(), t, [](const ResponseSample& p, double x) { return p.t < x; });
+    if (it == samples.end() || (it != samples.begin() && t - std::prev(it)->t < it->t - t)) --it;
+    const QString tu = unitOf(chart.axisX()->spec().label), xu = unitOf(chart.axisY()->spec().label);
+    return QStringLiteral("t = %1 %2\n%3 = %4 %5")
+        .arg(readoutNumber(it->t / m_scales[0]), tu, QString::fromUtf8(signalName(s)),
+             readoutNumber(value(*it, s) / m_scales[1]), xu);
 }
 
-void ResponseView::paintTime(QPainter& painter, const QRectF& r) const {
+QString ResponseView::spectrumReadout(const detail::PlotChart& chart, QPointF v) const {
+    const int s = static_cast<int>(m_signal);
+    if (!m_run || chart.isMessage() || s >= m_run->spectra.size() || !(m_run->resolution > 0)) return {};
+    const auto& a = m_run->spectra[s];
+    if (a.size() < 2) return {};
+    // Nearest bin j >= 1 (bin 0, the mean, is not drawn).
+    const auto j = static_cast<qsizetype>(std::clamp(std::lround(v.x() / m_run->resolution), 1L, static_cast<long>(a.size() - 1)));
+    return QStringLiteral("f = %1 %2\namplitude = %3 %4")
+        .arg(readoutNumber(static_cast<double>(j) * m_run->resolution), unitOf(chart.axisX()->spec().label),
+             readoutNumber(a[j] / m_scales[2]), unitOf(chart.axisY()->spec().label));
+}
+
+void ResponseView::rebuildCharts(bool keepZoom) {
+    if (m_run) {
+        const TimeScales sc = timeScales(*m_run, static_cast<int>(m_signal));
+        m_scales[0] = sc.t.factor;
+        m_scales[1] = sc.x.factor;
+        m_scales[2] = spectrumScale(*m_run, static_cast<int>(m_signal)).factor;
+    }
+    // The transient's x zoom survives a change of signal (same time axis); y is the new signal's.
+    auto keepX = [keepZoom](PlotView* view, detail::PlotChart* chart) {
+        detail::PlotChart* old = view->plotChart();
+        const bool same = keepZoom && old != nullptr && chart != nullptr && !old->isMessage() && !chart->isMessage() &&
+                          old->axisX()->homeMin() == chart->axisX()->homeMin() &&
+                          old->axisX()->homeMax() == chart->axisX()->homeMax();
+        const double x0 = same ? old->axisX()->min() : 0, x1 = same ? old->axisX()->max() : 0;
+        view->setPlotChart(chart, false);
+        if (same) chart->axisX()->setRange(x0, x1);
+    };
+    detail::PlotChart* time = buildTimeChart();
+    detail::PlotChart* spectrum = buildSpectrumChart();
+    keepX(m_timeView, time);
+    m_spectrumView->setVisible(spectrum != nullptr);
+    if (spectrum != nullptr) {
+        keepX(m_spectrumView, spectrum);
+        detail::keepPlotLeftsAligned({time, spectrum});
+    }
+}
+
+void ResponseView::paintExport(QPainter& painter, const QRectF& target) const {
+    // Fresh charts with the zoom of those on screen, painted as the screen shows them.
+    std::unique_ptr<detail::PlotChart> time(buildTimeChart());
+    std::unique_ptr<detail::PlotChart> spectrum(buildSpectrumChart());
+    auto copyZoom = [](detail::PlotChart* to, const detail::PlotChart* from) {
+        if (to == nullptr || from == nullptr || to->isMessage() || from->isMessage()) return;
+        if (to->axisX()->homeMin() != from->axisX()->homeMin() || to->axisX()->homeMax() != from->axisX()->homeMax() ||
+            to->axisY()->homeMin() != from->axisY()->homeMin() || to->axisY()->homeMax() != from->axisY()->homeMax())
+            return;
+        to->axisX()->setRange(from->axisX()->min(), from->axisX()->max());
+        to->axisY()->setRange(from->axisY()->min(), from->axisY()->max());
+    };
+    copyZoom(time.get(), m_timeView->plotChart());
+    copyZoom(spectrum.get(), m_spectrumView->plotChart());
+    painter.save();
+    painter.fillRect(target, Qt::white);
+    if (spectrum == nullptr)
+        detail::paintChart(painter, target, *time);
+    else
+        detail::paintColumn(painter, target, {{time.get(), 0.6}, {spectrum.get(), 0.4}});
+    painter.restore();
+}
+
+detail::PlotChart* ResponseView::buildTimeChart() const {
+    using detail::PlotChart;
+    if (!m_run) return new PlotChart(m_message);
     const Run& run = *m_run;
     const auto& samples = run.response.samples;
     const int s = static_cast<int>(m_signal);
     const bool si = run.scene.units == Units::SI;
-    double maxAbs = 0, tMax = 0;
-    for (const auto& p : samples) maxAbs = std::max(maxAbs, std::abs(value(p, s))), tMax = std::max(tMax, p.t);
-    const auto u = si ? detail::unitScale(maxAbs) : detail::UnitScale{};
-    const auto ut = si ? detail::unitScale(tMax) : detail::UnitScale{};
+    const TimeScales sc = timeScales(run, s);
+    const auto& u = sc.x;
+    const auto& ut = sc.t;
     QVector<double> t, x;
+    t.reserve(static_cast<qsizetype>(samples.size()));
+    x.reserve(static_cast<qsizetype>(samples.size()));
     Extent ex, ey;
     for (const auto& p : samples) {
         t.push_back(p.t / ut.factor);
@@ -237,7 +355,7 @@ void ResponseView::paintTime(QPainter& painter, const QRectF& r) const {
     ey.add(x);
     if (!ey.empty()) ey.add(ey.hi + 0.3 * (ey.hi - ey.lo));  // headroom for the legend
     // Growth envelope x_s +- a e^{sigma t}, x_s the static solution the run started from.
-    QVector<double> upper, lower;
+    QVector<double> te, upper, lower;
     double sigma = std::numeric_limits<double>::quiet_NaN();
     if (run.floquet && std::isfinite(run.floquet->floquetExponent)) sigma = run.floquet->floquetExponent;
     // Only a growing solution has an envelope: anchored on the second half of the record, where
@@ -259,9 +377,15 @@ void ResponseView::paintTime(QPainter& painter, const QRectF& r) const {
             const double dev = std::abs(value(p, s) - x0);
             if (dev > 0) logA = std::max(logA, std::log(dev) - sigma * p.t);
         }
+        // A short smooth series (dashed pens go through the path dasher, QT-CHARTS §4): 241
+        // points of the exponential, exact at the record's ends.
         if (std::isfinite(logA)) {
-            for (const auto& p : samples) {
-                const double e = std::exp(logA + sigma * p.t);
+            constexpr int kEnvelopePoints = 241;
+            const double ta = samples.front().t, tb = samples.back().t;
+            for (int i = 0; i < kEnvelopePoints; ++i) {
+                const double tt = ta + (tb - ta) * i / (kEnvelopePoints - 1.0);
+                const double e = std::exp(logA + sigma * tt);
+                te.push_back(tt / ut.factor);
                 upper.push_back((x0 + e) / u.factor);
                 lower.push_back((x0 - e) / u.factor);
             }
@@ -276,108 +400,98 @@ void ResponseView::paintTime(QPainter& painter, const QRectF& r) const {
                               .arg(run.spec.periods)
                               .arg(run.response.model == ResponseModel::Nonlinear ? QStringLiteral("contact loss")
                                                                                    : QStringLiteral("linear"));
-    const auto f = detail::paintFrame(painter, r, title, detail::axis(QStringLiteral("time t (%1)").arg(tUnit), false, false, true),
-                                      ex, detail::axis(QStringLiteral("%1 (%2)").arg(QString::fromUtf8(signalName(s)), yUnit)), ey);
+    auto* chart = new PlotChart(title, detail::axis(QStringLiteral("time t (%1)").arg(tUnit), false, false, true), ex,
+                                detail::axis(QStringLiteral("%1 (%2)").arg(QString::fromUtf8(signalName(s)), yUnit)), ey);
     QVector<LegendItem> legend;
     // Contact-state shading: no pair touching (gap), back contact, and (unequal surface
     // deviations g_i) some pair in the mesh out of contact while another still carries the load.
-    const QColor gap(255, 200, 200, 150), back(255, 225, 150, 170), partial(200, 200, 255, 120);
-    bool anyGap = false, anyBack = false, anyPartial = false;
-    painter.save();
-    painter.setClipRect(f.plot);
-    painter.setPen(Qt::NoPen);
+    // Each sample covers the half-way points to its neighbours; equal neighbours merge.
+    enum Kind { Gap = 0, Back = 1, Partial = 2 };
+    std::vector<detail::ShadedRun> runs;
+    bool any[3] = {false, false, false};
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const ResponseSample& smp = samples[i];
         if (!smp.contactLoss) continue;
         const bool anyBackPair = std::find(smp.contact.begin(), smp.contact.end(), -1) != smp.contact.end();
-        const int state = smp.meshForce == 0.0 ? 0 : (anyBackPair ? -1 : 2);
-        if (state == 2) {
-            const double ta = i > 0 ? 0.5 * (samples[i - 1].t + smp.t) : smp.t;
-            const double tb = i + 1 < samples.size() ? 0.5 * (smp.t + samples[i + 1].t) : smp.t;
-            const double xa = f.px(ta / ut.factor), xb = f.px(tb / ut.factor);
-            painter.setBrush(partial);
-            painter.drawRect(QRectF(QPointF(xa, f.plot.top()), QPointF(std::max(xb, xa + 0.6 * f.scale), f.plot.bottom())));
-            anyPartial = true;
-            continue;
-        }
-        const double ta = i > 0 ? 0.5 * (samples[i - 1].t + samples[i].t) : samples[i].t;
-        const double tb = i + 1 < samples.size() ? 0.5 * (samples[i].t + samples[i + 1].t) : samples[i].t;
-        const double xa = f.px(ta / ut.factor), xb = f.px(tb / ut.factor);
-        painter.setBrush(state == 0 ? gap : back);
-        painter.drawRect(QRectF(QPointF(xa, f.plot.top()), QPointF(std::max(xb, xa + 0.6 * f.scale), f.plot.bottom())));
-        (state == 0 ? anyGap : anyBack) = true;
+        const int kind = smp.meshForce == 0.0 ? Gap : (anyBackPair ? Back : Partial);
+        const double ta = (i > 0 ? 0.5 * (samples[i - 1].t + smp.t) : smp.t) / ut.factor;
+        const double tb = (i + 1 < samples.size() ? 0.5 * (smp.t + samples[i + 1].t) : smp.t) / ut.factor;
+        if (!runs.empty() && runs.back().kind == kind && runs.back().x1 >= ta)
+            runs.back().x1 = tb;
+        else
+            runs.push_back({ta, tb, kind});
+        any[kind] = true;
     }
-    painter.restore();
-    detail::drawCurve(painter, f, t, x, QPen(detail::seriesColor(0), 1.2 * f.scale));
+    if (!runs.empty()) {
+        auto* shading = new detail::ContactShadingItem(
+            chart, {QColor(255, 200, 200, 150), QColor(255, 225, 150, 170), QColor(200, 200, 255, 120)});
+        shading->setRuns(std::move(runs));
+    }
+    chart->addCurve(t, x, detail::seriesPen(detail::seriesColor(0), 1.2));
     legend.push_back({QString::fromUtf8(signalName(s)), detail::seriesColor(0), LegendItem::Line});
     const QString perUnit = si ? QStringLiteral("1/s") : QStringLiteral("per time unit");
     if (!upper.isEmpty()) {
-        const QPen pen(detail::seriesColor(1), 1.8 * f.scale, Qt::DashLine);
-        detail::drawCurve(painter, f, t, upper, pen);
-        detail::drawCurve(painter, f, t, lower, pen);
+        const QPen pen = detail::seriesPen(detail::seriesColor(1), 1.8, Qt::DashLine);
+        chart->addCurve(te, upper, pen);
+        chart->addCurve(te, lower, pen);
         legend.push_back({QStringLiteral("static ± a·e^(σt), Floquet σ = %1 %2").arg(sigma, 0, 'g', 4).arg(perUnit),
                           detail::seriesColor(1), LegendItem::Dashed});
     } else if (std::isfinite(sigma)) {
         legend.push_back({QStringLiteral("Floquet σ = %1 %2 (linear system stable: no growth)").arg(sigma, 0, 'g', 4).arg(perUnit),
                           detail::seriesColor(1), LegendItem::Text});
     }
-    if (anyGap) legend.push_back({QStringLiteral("contact lost (gap)"), QColor(255, 170, 170), LegendItem::Box});
-    if (anyBack) legend.push_back({QStringLiteral("back-side contact"), QColor(255, 205, 110), LegendItem::Box});
-    if (anyPartial)
+    if (any[Gap]) legend.push_back({QStringLiteral("contact lost (gap)"), QColor(255, 170, 170), LegendItem::Box});
+    if (any[Back]) legend.push_back({QStringLiteral("back-side contact"), QColor(255, 205, 110), LegendItem::Box});
+    if (any[Partial])
         legend.push_back({QStringLiteral("a pair out of contact (surface deviation)"), QColor(170, 170, 255), LegendItem::Box});
-    detail::drawLegend(painter, f, legend);
+    chart->setLegendItems(legend);
+    return chart;
 }
 
-void ResponseView::paintSpectrum(QPainter& painter, const QRectF& r) const {
+detail::PlotChart* ResponseView::buildSpectrumChart() const {
+    using detail::PlotChart;
+    if (!m_run) return nullptr;
     const Run& run = *m_run;
     const int s = static_cast<int>(m_signal);
     const bool si = run.scene.units == Units::SI;
     const QString fUnit = si ? QStringLiteral("Hz") : QStringLiteral("1 / time unit");
-    if (s >= run.spectra.size() || run.spectra[s].size() < 2) {
-        detail::paintMessage(painter, r, QStringLiteral("Too few samples for a spectrum"));
-        return;
-    }
+    if (s >= run.spectra.size() || run.spectra[s].size() < 2) return new PlotChart(QStringLiteral("Too few samples for a spectrum"));
     const auto& a = run.spectra[s];
     double peak = 0;
     for (double v : a) peak = std::max(peak, v);
-    const auto u = si ? detail::unitScale(peak) : detail::UnitScale{};
+    const auto u = spectrumScale(run, s);
     QVector<double> fx, ay;
     Extent ex, ey;
     for (int j = 1; j < a.size(); ++j) {
         fx.push_back(j * run.resolution);
-        ay.push_back(a[j] / u.factor);
+        ay.push_back(a[j] / u.factor);  // zero bins break the line: a log axis cannot show them
         if (a[j] >= peak * 1e-7) ey.add(a[j] / u.factor, true);
     }
     ex.add(0.0);
     ex.add(fx.isEmpty() ? 1.0 : fx.back());
     const QString yUnit = s == 6 ? (si ? u.prefix + QStringLiteral("N") : QStringLiteral("dimensionless")) : lengthUnit(run.scene, u);
-    const auto f = detail::paintFrame(
-        painter, r, QString(), detail::axis(QStringLiteral("frequency (%1)").arg(fUnit), false, false, true), ex,
-        detail::axis(QStringLiteral("amplitude (%1)").arg(yUnit), true), ey);
-    painter.save();
-    painter.setClipRect(f.plot);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setFont(detail::plotFont(painter, 0.9));
-    const QFontMetricsF fm(painter.font(), painter.device());
-    auto marker = [&](double freq, const QColor& c, Qt::PenStyle style, const QString& label, int row) {
-        const double x = f.px(freq);
-        if (x < f.plot.left() || x > f.plot.right()) return;
-        painter.setPen(QPen(c, 1.2 * f.scale, style));
-        painter.drawLine(QPointF(x, f.plot.top()), QPointF(x, f.plot.bottom()));
-        painter.setPen(c.darker(130));
-        painter.drawText(QPointF(x + 3 * f.scale, f.plot.top() + fm.ascent() + 2 * f.scale + row * fm.height()), label);
+    auto* chart = new PlotChart(QString(), detail::axis(QStringLiteral("frequency (%1)").arg(fUnit), false, false, true), ex,
+                                detail::axis(QStringLiteral("amplitude (%1)").arg(yUnit), true), ey);
+    const double fTop = chart->axisX()->homeMax();
+    // Reference lines over the home range with their labels at the top of the plot: k fm in
+    // row 0, the natural frequencies f_i in rows 1, 2, ...
+    auto marker = [chart](double freq, const QColor& c, Qt::PenStyle style, const QString& label, int row) {
+        chart->addVerticalLine(freq, detail::seriesPen(c, 1.2, style));
+        QGraphicsSimpleTextItem* text = chart->addTopLabel(freq, label, c.darker(130));
+        if (text == nullptr || row == 0) return;
+        chart->addPlacer([text, row] { text->moveBy(0, row * text->boundingRect().height()); });
     };
-    for (int k = 1; k * run.spec.fm <= f.xRight(); ++k)
+    for (int k = 1; k * run.spec.fm <= fTop; ++k)
         marker(k * run.spec.fm, QColor(120, 120, 120), Qt::DotLine, k == 1 ? QStringLiteral("fm") : QStringLiteral("%1fm").arg(k), 0);
     for (std::size_t i = 0; i < run.naturalFrequencies.size(); ++i)
         marker(run.naturalFrequencies[i], QColor(44, 160, 44), Qt::DashLine, QStringLiteral("f%1").arg(i + 1),
                1 + static_cast<int>(i));
-    painter.restore();
-    detail::drawCurve(painter, f, fx, ay, QPen(detail::seriesColor(0), 1.4 * f.scale));
-    detail::drawLegend(painter, f,
-                       {{QStringLiteral("|%1| spectrum (Hann window)").arg(QString::fromUtf8(signalName(s))), detail::seriesColor(0), LegendItem::Line},
-                        {QStringLiteral("k·fm"), QColor(120, 120, 120), LegendItem::Dashed},
-                        {QStringLiteral("natural frequencies"), QColor(44, 160, 44), LegendItem::Dashed}});
+    chart->addCurve(fx, ay, detail::seriesPen(detail::seriesColor(0), 1.4));
+    chart->setLegendItems(
+        {{QStringLiteral("|%1| spectrum (Hann window)").arg(QString::fromUtf8(signalName(s))), detail::seriesColor(0), LegendItem::Line},
+         {QStringLiteral("k·fm"), QColor(120, 120, 120), LegendItem::Dashed},
+         {QStringLiteral("natural frequencies"), QColor(44, 160, 44), LegendItem::Dashed}});
+    return chart;
 }
 
 QString ResponseView::csvText() const {

@@ -11,9 +11,19 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plots/view_canvas.h"
+#include <QGraphicsSimpleTextItem>
+#include <QLineF>
+#include <functional>
+#include <memory>
+
 #include "jobs/view_job.h"
-#include "plots/view_plot.h"
+#include "plots/campbell_marks_item.h"
+#include "plots/plot_chart.h"
+#include "plots/plot_note_item.h"
+#include "plots/plot_render.h"
+#include "plots/plot_stack.h"
+#include "plots/plot_style.h"
+#include "strutt/ui/plots/plot_view.h"
 
 namespace strutt::ui {
 namespace {
@@ -39,19 +49,6 @@ struct SweepProgressState {
 QColor upColor() { return detail::seriesColor(0); }
 QColor downColor() { return detail::seriesColor(1); }
 
-/// Amplitude colour: light yellow (small) -> dark purple (large), t in [0, 1].
-QColor amplitudeColor(double t) {
-    t = std::clamp(t, 0.0, 1.0);
-    const QColor stops[] = {QColor(245, 205, 70), QColor(245, 140, 60), QColor(200, 50, 90), QColor(90, 20, 120),
-                            QColor(20, 10, 60)};
-    const double x = t * 4.0;
-    const int i = std::min(3, static_cast<int>(x));
-    const double f = x - i;
-    auto mix = [&](int a, int b) { return static_cast<int>(std::lround(a + (b - a) * f)); };
-    return QColor(mix(stops[i].red(), stops[i + 1].red()), mix(stops[i].green(), stops[i + 1].green()),
-                  mix(stops[i].blue(), stops[i + 1].blue()));
-}
-
 QString statusText(ResponseStatus s) {
     const auto n = responseStatusName(s);
     return QString::fromLatin1(n.data(), static_cast<int>(n.size()));
@@ -72,6 +69,14 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent), m_job(new detail::ViewJ
         setCampbellDirection(static_cast<SweepDirection>(m_direction->itemData(index).toInt()));
     });
     bar->addWidget(m_direction);
+    bar->addWidget(new QLabel(tr("top:"), this));
+    m_measureBox = new QComboBox(this);
+    m_measureBox->addItem(tr("RMS u_rms"), static_cast<int>(Measure::Rms));
+    m_measureBox->addItem(tr("peak-to-peak"), static_cast<int>(Measure::PeakToPeak));
+    m_measureBox->setToolTip(tr("The top plot: u_rms (Eq. 55) or the peak-to-peak u_max − u_min of the DTE"));
+    connect(m_measureBox, &QComboBox::currentIndexChanged, this,
+            [this](int index) { setMeasure(static_cast<Measure>(m_measureBox->itemData(index).toInt())); });
+    bar->addWidget(m_measureBox);
     m_status = new QLabel(m_message, this);
     // Long status lines never widen the window (900 px, issue #13): cut, whole in the tooltip.
     m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
@@ -87,8 +92,28 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent), m_job(new detail::ViewJ
     connect(m_cancel, &QPushButton::clicked, this, &SweepView::cancel);
     bar->addWidget(m_cancel);
     layout->addLayout(bar);
-    m_canvas = new detail::ViewCanvas([this](QPainter& p, const QRectF& r) { paintExport(p, r); }, this);
-    layout->addWidget(m_canvas, 1);
+    // Amplitude over contact loss (62 : 38, shared x) beside the Campbell diagram, as exported.
+    auto* plots = new QHBoxLayout;
+    plots->setContentsMargins(0, 0, 0, 0);
+    plots->setSpacing(0);
+    auto* column = new QVBoxLayout;
+    column->setSpacing(0);
+    m_amplitudeView = new PlotView(this);
+    m_amplitudeView->setObjectName(QStringLiteral("sweepAmplitudePlot"));
+    m_contactView = new PlotView(this);
+    m_contactView->setObjectName(QStringLiteral("sweepContactPlot"));
+    m_campbellView = new PlotView(this);
+    m_campbellView->setObjectName(QStringLiteral("sweepCampbellPlot"));
+    for (PlotView* v : {m_amplitudeView, m_contactView, m_campbellView}) {
+        v->setMinimumSize(200, 110);
+        connect(v, &PlotView::exportRequested, this, &SweepView::exportRequested);
+    }
+    column->addWidget(m_amplitudeView, 62);
+    column->addWidget(m_contactView, 38);
+    plots->addLayout(column, 1);
+    plots->addWidget(m_campbellView, 1);
+    layout->addLayout(plots, 1);
+    rebuildCharts(false);
 }
 
 SweepView::~SweepView() {
@@ -103,7 +128,14 @@ void SweepView::setCampbellDirection(SweepDirection direction) {
     m_campbell = direction;
     const int index = m_direction->findData(static_cast<int>(direction));
     if (index >= 0 && index != m_direction->currentIndex()) m_direction->setCurrentIndex(index);
-    m_canvas->update();
+    rebuildCharts(true);
+}
+
+void SweepView::setMeasure(Measure measure) {
+    m_measure = measure;
+    const int index = m_measureBox->findData(static_cast<int>(measure));
+    if (index >= 0 && index != m_measureBox->currentIndex()) m_measureBox->setCurrentIndex(index);
+    rebuildCharts(true);
 }
 
 void SweepView::setRunning(bool running) {
@@ -115,7 +147,7 @@ void SweepView::setRunning(bool running) {
 void SweepView::refresh() {
     m_status->setText(m_message);
     m_status->setToolTip(m_message);
-    m_canvas->update();
+    rebuildCharts(false);
 }
 
 void SweepView::startSweep(const Scene& scene, const SweepSpec& spec) {
@@ -192,39 +224,13 @@ void SweepView::cancel() {
     refresh();
 }
 
-void SweepView::paintExport(QPainter& painter, const QRectF& target) const {
-    if (!m_result) {
-        detail::paintMessage(painter, target, m_message);
-        return;
-    }
-    painter.save();
-    painter.fillRect(target, Qt::white);
-    const double w = target.width() * 0.5;
-    const double h1 = target.height() * 0.62;
-    paintRms(painter, QRectF(target.left(), target.top(), w, h1));
-    paintContactLoss(painter, QRectF(target.left(), target.top() + h1, w, target.height() - h1));
-    paintCampbell(painter, QRectF(target.left() + w, target.top(), target.width() - w, target.height()));
-    if (const QString why = unloadedNote(m_result->scene); !why.isEmpty()) {
-        // Zeros need a reason on the picture itself (issue #13, as the Mesh tab does).
-        painter.setFont(detail::plotFont(painter));
-        const QFontMetricsF fm(painter.font(), painter.device());
-        const QRectF band(target.left() + 0.16 * w, target.top() + target.height() * 0.2, 0.8 * w, 3 * fm.height());
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(QColor(255, 255, 255, 230));
-        painter.drawRect(band);
-        painter.setPen(QColor(90, 90, 90));
-        painter.drawText(band, Qt::AlignCenter | Qt::TextWordWrap, why);
-    }
-    painter.restore();
-}
-
 namespace {
 
 struct Curve {
     QVector<double> fm, y;
 };
 
-Curve curveOf(const SweepResult& r, double (*get)(const SweepPoint&), double factor) {
+Curve curveOf(const SweepResult& r, const std::function<double(const SweepPoint&)>& get, double factor) {
     Curve c;
     for (const auto& p : r.points) {
         c.fm.push_back(p.fm);
@@ -233,17 +239,129 @@ Curve curveOf(const SweepResult& r, double (*get)(const SweepPoint&), double fac
     return c;
 }
 
+double peakToPeak(const SweepPoint& p) { return p.uMax - p.uMin; }
+
+QString number(double v) { return QString::number(v, 'g', 6); }
+
+/// The sweep point nearest to fm (points in visiting order), or nullptr.
+const SweepPoint* nearest(const SweepResult& r, double fm) {
+    const SweepPoint* best = nullptr;
+    for (const auto& p : r.points)
+        if (best == nullptr || std::abs(p.fm - fm) < std::abs(best->fm - fm)) best = &p;
+    return best;
+}
+
+/// Zoom of `from` onto `to` when both plot the same home ranges.
+void copyZoom(detail::PlotChart* to, const detail::PlotChart* from) {
+    if (to == nullptr || from == nullptr || to->isMessage() || from->isMessage()) return;
+    if (to->axisX()->homeMin() != from->axisX()->homeMin() || to->axisX()->homeMax() != from->axisX()->homeMax() ||
+        to->axisY()->homeMin() != from->axisY()->homeMin() || to->axisY()->homeMax() != from->axisY()->homeMax())
+        return;
+    to->axisX()->setRange(from->axisX()->min(), from->axisX()->max());
+    to->axisY()->setRange(from->axisY()->min(), from->axisY()->max());
+}
+
 }  // namespace
 
-void SweepView::paintRms(QPainter& painter, const QRectF& r) const {
+void SweepView::rebuildCharts(bool keepZoom) {
+    auto show = [keepZoom](PlotView* view, detail::PlotChart* chart) {
+        view->setVisible(chart != nullptr);
+        if (chart == nullptr) return;
+        view->setPlotChart(chart, keepZoom);
+    };
+    detail::PlotChart* amplitude = buildAmplitudeChart();
+    detail::PlotChart* contact = buildContactChart();
+    detail::PlotChart* campbell = buildCampbellChart();
+    show(m_amplitudeView, amplitude);
+    show(m_contactView, contact);
+    show(m_campbellView, campbell);
+    if (contact != nullptr) {
+        contact->axisX()->setRange(amplitude->axisX()->min(), amplitude->axisX()->max());
+        detail::shareX(*amplitude, *contact);
+        detail::keepPlotLeftsAligned({amplitude, contact});
+    }
+    const Result* res = m_result ? &*m_result : nullptr;
+    const bool si = res != nullptr && res->scene.units == Units::SI;
+    m_amplitudeView->setReadout([this, si](const detail::PlotChart& chart, QPointF v) -> QString {
+        if (!m_result || chart.isMessage()) return {};
+        const SweepPoint* up = nearest(m_result->up, v.x());
+        const SweepPoint* down = nearest(m_result->down, v.x());
+        if (up == nullptr) return {};
+        const double f = chart.axisY()->property("factor").toDouble();
+        auto get = [this](const SweepPoint& p) { return m_measure == Measure::Rms ? p.uRms : peakToPeak(p); };
+        const QString unit = si ? chart.axisY()->property("unit").toString() : QString();
+        QString text = QStringLiteral("fm = %1%2\nup: %3 %4").arg(number(up->fm), si ? QStringLiteral(" Hz") : QString(),
+                                                                  number(get(*up) / f), unit);
+        if (down != nullptr) text += QStringLiteral("\ndown: %1 %2").arg(number(get(*down) / f), unit);
+        return text;
+    });
+    m_contactView->setReadout([this, si](const detail::PlotChart& chart, QPointF v) -> QString {
+        if (!m_result || chart.isMessage()) return {};
+        const SweepPoint* up = nearest(m_result->up, v.x());
+        const SweepPoint* down = nearest(m_result->down, v.x());
+        if (up == nullptr) return {};
+        QString text = QStringLiteral("fm = %1%2\nup: %3 % of time").arg(number(up->fm), si ? QStringLiteral(" Hz") : QString(),
+                                                                        number(100.0 * up->contactLossFraction));
+        if (down != nullptr) text += QStringLiteral("\ndown: %1 % of time").arg(number(100.0 * down->contactLossFraction));
+        return text;
+    });
+    m_campbellView->setReadout([this, si](const detail::PlotChart& chart, QPointF v) -> QString {
+        if (!m_result || chart.isMessage()) return {};
+        const QString hz = si ? QStringLiteral(" Hz") : QString();
+        QString text = QStringLiteral("fm = %1%2\nf = %3%2").arg(number(v.x()), hz, number(v.y()));
+        // The mark under the cursor (within its radius + 3 px), the largest if several.
+        const QPointF at = chart.toPixel(v.x(), v.y());
+        const detail::CampbellMarksItem* item = nullptr;
+        for (QGraphicsItem* child : chart.childItems())
+            if (auto* m = dynamic_cast<detail::CampbellMarksItem*>(child)) item = m;
+        if (item == nullptr) return text;
+        const detail::CampbellMark* hit = nullptr;
+        for (const auto& m : item->marks()) {
+            const QPointF q = chart.toPixel(m.x, m.y);
+            const double r = item->radiusOf(m) + 3;
+            if (std::abs(q.x() - at.x()) <= r && std::abs(q.y() - at.y()) <= r && QLineF(q, at).length() <= r) hit = &m;
+        }
+        if (hit != nullptr)
+            text += QStringLiteral("\n|U| = %1%2 at fm = %3, f = %4")
+                        .arg(number(hit->amplitude), si ? QStringLiteral(" m") : QString(), number(hit->x), number(hit->y));
+        return text;
+    });
+}
+
+void SweepView::paintExport(QPainter& painter, const QRectF& target) const {
+    // Fresh charts with the zoom of those on screen, painted as the screen shows them.
+    std::unique_ptr<detail::PlotChart> amplitude(buildAmplitudeChart());
+    std::unique_ptr<detail::PlotChart> contact(buildContactChart());
+    std::unique_ptr<detail::PlotChart> campbell(buildCampbellChart());
+    painter.save();
+    painter.fillRect(target, Qt::white);
+    if (contact == nullptr || campbell == nullptr) {
+        detail::paintChart(painter, target, *amplitude);
+        painter.restore();
+        return;
+    }
+    copyZoom(amplitude.get(), m_amplitudeView->plotChart());
+    copyZoom(contact.get(), m_contactView->plotChart());
+    copyZoom(campbell.get(), m_campbellView->plotChart());
+    const double w = target.width() * 0.5;
+    detail::paintColumn(painter, QRectF(target.left(), target.top(), w, target.height()),
+                        {{amplitude.get(), 0.62}, {contact.get(), 0.38}});
+    detail::paintChart(painter, QRectF(target.left() + w, target.top(), target.width() - w, target.height()), *campbell);
+    painter.restore();
+}
+
+detail::PlotChart* SweepView::buildAmplitudeChart() const {
+    if (!m_result) return new detail::PlotChart(m_message);
     const Result& res = *m_result;
     const bool si = res.scene.units == Units::SI;
+    const bool rms = m_measure == Measure::Rms;
+    const std::function<double(const SweepPoint&)> get = rms ? [](const SweepPoint& p) { return p.uRms; } : peakToPeak;
     double peak = 0;
     for (const auto* s : {&res.up, &res.down})
-        for (const auto& p : s->points) peak = std::max(peak, p.uRms);
+        for (const auto& p : s->points) peak = std::max(peak, std::abs(get(p)));
     const auto u = si ? detail::unitScale(peak) : detail::UnitScale{};
-    const Curve up = curveOf(res.up, [](const SweepPoint& p) { return p.uRms; }, u.factor);
-    const Curve down = curveOf(res.down, [](const SweepPoint& p) { return p.uRms; }, u.factor);
+    const Curve up = curveOf(res.up, get, u.factor);
+    const Curve down = curveOf(res.down, get, u.factor);
     Extent ex, ey;
     ex.add(res.spec.fmStart);
     ex.add(res.spec.fmEnd);
@@ -253,24 +371,31 @@ void SweepView::paintRms(QPainter& painter, const QRectF& r) const {
     if (!ey.empty()) ey.add(ey.hi * 1.25);  // headroom for the legend
     const QString fUnit = si ? QStringLiteral("Hz") : QStringLiteral("1 / time unit");
     const QString name = res.scene.name.empty() ? QStringLiteral("scene") : QString::fromStdString(res.scene.name);
-    const auto f = detail::paintFrame(
-        painter, r, QStringLiteral("Speed sweep: %1").arg(name),
+    const QString yUnit = si ? u.prefix + QStringLiteral("m") : QStringLiteral("dimensionless");
+    auto* chart = new detail::PlotChart(
+        QStringLiteral("Speed sweep: %1").arg(name),
         detail::axis(QStringLiteral("mesh frequency fm (%1)").arg(fUnit), false, false, true), ex,
-        detail::axis(QStringLiteral("RMS DTE u_rms (%1)").arg(si ? u.prefix + QStringLiteral("m") : QStringLiteral("dimensionless")),
+        detail::axis((rms ? QStringLiteral("RMS DTE u_rms (%1)") : QStringLiteral("peak-to-peak DTE u_max − u_min (%1)")).arg(yUnit),
                      false, true),
         ey);
-    detail::drawCurve(painter, f, up.fm, up.y, QPen(upColor(), 1.8 * f.scale), 2.6);
-    detail::drawCurve(painter, f, down.fm, down.y, QPen(downColor(), 1.8 * f.scale, Qt::DashLine), 2.6);
-    detail::drawLegend(painter, f,
-                       {{QStringLiteral("increasing speed (up)"), upColor(), LegendItem::Line},
-                        {QStringLiteral("decreasing speed (down)"), downColor(), LegendItem::Dashed}});
+    chart->axisY()->setProperty("factor", u.factor);
+    chart->axisY()->setProperty("unit", yUnit);
+    chart->addCurve(up.fm, up.y, detail::seriesPen(upColor(), 1.8), 2.6);
+    chart->addCurve(down.fm, down.y, detail::seriesPen(downColor(), 1.8, Qt::DashLine), 2.6);
+    chart->setLegendItems({{QStringLiteral("increasing speed (up)"), upColor(), LegendItem::Line},
+                           {QStringLiteral("decreasing speed (down)"), downColor(), LegendItem::Dashed}});
+    // Zeros need a reason on the picture itself (issue #13, as the Mesh tab does).
+    if (const QString why = unloadedNote(res.scene); !why.isEmpty()) new detail::PlotNoteItem(chart, why);
+    return chart;
 }
 
-void SweepView::paintContactLoss(QPainter& painter, const QRectF& r) const {
+detail::PlotChart* SweepView::buildContactChart() const {
+    if (!m_result) return nullptr;
     const Result& res = *m_result;
     const bool si = res.scene.units == Units::SI;
-    const Curve up = curveOf(res.up, [](const SweepPoint& p) { return 100.0 * p.contactLossFraction; }, 1.0);
-    const Curve down = curveOf(res.down, [](const SweepPoint& p) { return 100.0 * p.contactLossFraction; }, 1.0);
+    const auto loss = [](const SweepPoint& p) { return 100.0 * p.contactLossFraction; };
+    const Curve up = curveOf(res.up, loss, 1.0);
+    const Curve down = curveOf(res.down, loss, 1.0);
     Extent ex, ey;
     ex.add(res.spec.fmStart);
     ex.add(res.spec.fmEnd);
@@ -278,20 +403,20 @@ void SweepView::paintContactLoss(QPainter& painter, const QRectF& r) const {
     ey.add(down.y);
     ey.add(0.0);
     ey.add(std::max(1.0, ey.hi * 1.3));
-    const auto f = detail::paintFrame(
-        painter, r, QString(),
+    auto* chart = new detail::PlotChart(
+        QString(),
         detail::axis(QStringLiteral("mesh frequency fm (%1)").arg(si ? QStringLiteral("Hz") : QStringLiteral("1 / time unit")),
                      false, false, true),
         ex, detail::axis(QStringLiteral("contact lost (% of time)"), false, true), ey);
-    detail::drawCurve(painter, f, up.fm, up.y, QPen(upColor(), 1.6 * f.scale), 2.2);
-    detail::drawCurve(painter, f, down.fm, down.y, QPen(downColor(), 1.6 * f.scale, Qt::DashLine), 2.2);
-    detail::drawLegend(painter, f,
-                       {{QStringLiteral("up"), upColor(), LegendItem::Line},
-                        {QStringLiteral("down"), downColor(), LegendItem::Dashed}},
-                       true);
+    chart->addCurve(up.fm, up.y, detail::seriesPen(upColor(), 1.6), 2.2);
+    chart->addCurve(down.fm, down.y, detail::seriesPen(downColor(), 1.6, Qt::DashLine), 2.2);
+    chart->setLegendItems({{QStringLiteral("up"), upColor(), LegendItem::Line}, {QStringLiteral("down"), downColor(), LegendItem::Dashed}},
+                          true);
+    return chart;
 }
 
-void SweepView::paintCampbell(QPainter& painter, const QRectF& r) const {
+detail::PlotChart* SweepView::buildCampbellChart() const {
+    if (!m_result) return nullptr;
     const Result& res = *m_result;
     const SweepResult& sweep = m_campbell == SweepDirection::Up ? res.up : res.down;
     const bool si = res.scene.units == Units::SI;
@@ -314,40 +439,43 @@ void SweepView::paintCampbell(QPainter& painter, const QRectF& r) const {
     ey.add(yMax);
     const QString title = QStringLiteral("Campbell diagram (%1 sweep)")
                               .arg(m_campbell == SweepDirection::Up ? QStringLiteral("up") : QStringLiteral("down"));
-    const auto f = detail::paintFrame(painter, r, title,
-                                      detail::axis(QStringLiteral("mesh frequency fm (%1)").arg(fUnit), false, false, true), ex,
-                                      detail::axis(QStringLiteral("response frequency (%1)").arg(fUnit), false, false, true), ey);
-    painter.save();
-    painter.setClipRect(f.plot);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setFont(detail::plotFont(painter, 0.9));
-    const QFontMetricsF fm(painter.font(), painter.device());
-    // Lines k fm through the origin and the natural frequencies.
+    auto* chart = new detail::PlotChart(title, detail::axis(QStringLiteral("mesh frequency fm (%1)").arg(fUnit), false, false, true),
+                                        ex, detail::axis(QStringLiteral("response frequency (%1)").arg(fUnit), false, false, true), ey);
+    const double x0 = chart->axisX()->homeMin(), x1 = chart->axisX()->homeMax();
+    // Rays k fm through the origin, labelled where they leave the plot (right edge or top).
     for (int k = 1; k <= harmonics; ++k) {
-        painter.setPen(QPen(QColor(150, 150, 150), 1.0 * f.scale, Qt::DotLine));
-        const double x0 = f.xLeft(), x1 = f.xRight();
-        painter.drawLine(f.map(x0, k * x0), f.map(x1, k * x1));
-        // Label where the line leaves the plot (right edge or top).
-        const double xe = std::min(x1, f.yTop() / k);
-        const QPointF q = f.map(xe, k * xe);
-        painter.setPen(QColor(110, 110, 110));
-        const QString t = k == 1 ? QStringLiteral("fm") : QStringLiteral("%1fm").arg(k);
-        painter.drawText(QPointF(std::min(q.x(), f.plot.right() - fm.horizontalAdvance(t) - 2 * f.scale) - 2 * f.scale,
-                                 std::max(q.y() + fm.ascent() + 2 * f.scale, f.plot.top() + fm.ascent() + 2 * f.scale)),
-                         t);
+        chart->addSegment(x0, k * x0, x1, k * x1, detail::seriesPen(QColor(150, 150, 150), 1.0, Qt::DotLine));
+        auto* label = new QGraphicsSimpleTextItem(k == 1 ? QStringLiteral("fm") : QStringLiteral("%1fm").arg(k), chart);
+        label->setFont(detail::plotFont(detail::kPlotLegendPt));
+        label->setBrush(QColor(110, 110, 110));
+        label->setZValue(5);
+        chart->addPlacer([chart, label, k] {
+            const double xl = chart->axisX()->min(), xr = chart->axisX()->max(), yt = chart->axisY()->max();
+            const double xe = std::min(xr, yt / k);
+            const QRectF pa = chart->plotArea();
+            const QSizeF size = label->boundingRect().size();
+            label->setVisible(xe >= xl && k * xe >= chart->axisY()->min());
+            const QPointF q = chart->toPixel(xe, k * xe);
+            label->setPos(std::min(q.x(), pa.right() - size.width() - 2) - 2, std::max(q.y() + 2, pa.top() + 2));
+        });
     }
+    // Natural frequencies of the mesh-averaged system, labelled at the left.
     for (std::size_t i = 0; i < sweep.naturalFrequencies.size(); ++i) {
-        const double y = f.py(sweep.naturalFrequencies[i]);
-        painter.setPen(QPen(QColor(44, 160, 44), 1.3 * f.scale, Qt::DashLine));
-        painter.drawLine(QPointF(f.plot.left(), y), QPointF(f.plot.right(), y));
-        painter.setPen(QColor(30, 120, 30));
-        painter.drawText(QPointF(f.plot.left() + 4 * f.scale, y - 3 * f.scale), QStringLiteral("f%1").arg(i + 1));
+        const double f = sweep.naturalFrequencies[i];
+        chart->addHorizontalLine(f, detail::seriesPen(QColor(44, 160, 44), 1.3, Qt::DashLine));
+        auto* label = new QGraphicsSimpleTextItem(QStringLiteral("f%1").arg(i + 1), chart);
+        label->setFont(detail::plotFont(detail::kPlotLegendPt));
+        label->setBrush(QColor(30, 120, 30));
+        label->setZValue(5);
+        chart->addPlacer([chart, label, f] {
+            const QRectF pa = chart->plotArea();
+            const QPointF q = chart->toPixel(chart->axisX()->min(), f);
+            label->setVisible(q.y() >= pa.top() && q.y() <= pa.bottom());
+            label->setPos(pa.left() + 4, q.y() - 3 - label->boundingRect().height());
+        });
     }
-    // Spectrum markers: area ~ amplitude, colour ~ log amplitude over 3 decades; small first.
-    struct Mark {
-        double fm, freq, a;
-    };
-    std::vector<Mark> marks;
+    // Spectrum marks: area ~ amplitude, colour ~ log amplitude over 3 decades; small first.
+    std::vector<detail::CampbellMark> marks;
     const double aFloor = amax * 1e-3;
     for (const auto& p : sweep.points)
         for (std::size_t j = 1; j < p.spectrum.size(); ++j) {
@@ -355,26 +483,15 @@ void SweepView::paintCampbell(QPainter& painter, const QRectF& r) const {
             if (freq > yMax) break;
             if (p.spectrum[j] >= aFloor && aFloor > 0) marks.push_back({p.fm, freq, p.spectrum[j]});
         }
-    std::sort(marks.begin(), marks.end(), [](const Mark& a, const Mark& b) { return a.a < b.a; });
-    const double rMax = std::clamp(0.35 * f.plot.width() / std::max<double>(1.0, static_cast<double>(sweep.points.size())),
-                                   2.0 * f.scale, 9.0 * f.scale);
-    painter.setPen(Qt::NoPen);
-    for (const Mark& m : marks) {
-        const double t = std::log10(m.a / aFloor) / 3.0;
-        painter.setBrush(amplitudeColor(t));
-        const double rad = std::max(0.9 * f.scale, rMax * std::sqrt(m.a / amax));
-        painter.drawEllipse(f.map(m.fm, m.freq), rad, rad);
-    }
-    painter.restore();
-    const bool siUnits = si;
-    const auto u = siUnits ? detail::unitScale(amax) : detail::UnitScale{};
-    detail::drawLegend(painter, f,
-                       {{QStringLiteral("|U(f)|, max %1 %2 (area, colour: 3 decades)")
-                             .arg(amax / u.factor, 0, 'g', 3)
-                             .arg(siUnits ? u.prefix + QStringLiteral("m") : QString()),
-                         amplitudeColor(0.8), LegendItem::Box},
-                        {QStringLiteral("k·fm"), QColor(150, 150, 150), LegendItem::Dashed},
-                        {QStringLiteral("natural frequencies"), QColor(44, 160, 44), LegendItem::Dashed}});
+    new detail::CampbellMarksItem(chart, std::move(marks), static_cast<int>(sweep.points.size()));
+    const auto u = si ? detail::unitScale(amax) : detail::UnitScale{};
+    chart->setLegendItems({{QStringLiteral("|U(f)|, max %1 %2 (area, colour: 3 decades)")
+                                .arg(amax / u.factor, 0, 'g', 3)
+                                .arg(si ? u.prefix + QStringLiteral("m") : QString()),
+                            detail::campbellColor(0.8), LegendItem::Box},
+                           {QStringLiteral("k·fm"), QColor(150, 150, 150), LegendItem::Dashed},
+                           {QStringLiteral("natural frequencies"), QColor(44, 160, 44), LegendItem::Dashed}});
+    return chart;
 }
 
 QString SweepView::csvText() const {

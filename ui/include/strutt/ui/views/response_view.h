@@ -6,8 +6,10 @@
 // chosen so that the line touches the largest peak of |x - x_s| e^{-sigma t} in the second half
 // of the record, where the dominant Floquet solution has outgrown the rest), shading where the
 // pairs are out of drive contact (gap / back contact), and the Hann-windowed amplitude spectrum
-// of the signal with the mesh harmonics k fm and the natural frequencies marked.
+// of the signal with the mesh harmonics k fm and the natural frequencies marked. Both plots are
+// Qt Charts (issue #14) in PlotViews: zoom, pan, hover read-out of the nearest sample / bin.
 
+#include <QPointF>
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -20,15 +22,19 @@
 #include "strutt/ui/plots/exportable_view.h"
 
 class QComboBox;
+class QPainter;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 
 namespace strutt::ui {
 
+class PlotView;
+
 namespace detail {
 template <class Result>
 class ViewJob;
+class PlotChart;
 }
 
 class ResponseView : public QWidget, public ExportableView {
@@ -77,6 +83,14 @@ public:
     [[nodiscard]] const std::optional<Run>& run() const { return m_run; }
     [[nodiscard]] QString message() const { return m_message; }
 
+    /// The transient (top) and spectrum (bottom) plots on screen.
+    [[nodiscard]] PlotView* timeView() const { return m_timeView; }
+    [[nodiscard]] PlotView* spectrumView() const { return m_spectrumView; }
+    /// Fresh charts of the shown result (what the screen and the export draw): the transient
+    /// (a message chart without a result) and the spectrum (nullptr without a result).
+    [[nodiscard]] detail::PlotChart* buildTimeChart() const;
+    [[nodiscard]] detail::PlotChart* buildSpectrumChart() const;
+
     // ExportableView
     [[nodiscard]] QString exportName() const override { return QStringLiteral("response"); }
     [[nodiscard]] bool hasExportableResult() const override { return m_run.has_value(); }
@@ -88,12 +102,16 @@ signals:
     void finished();
     void failed(const QString& message);
     void runningChanged(bool running);
+    /// "Export…" in a plot's context menu.
+    void exportRequested();
 
 private:
     void setRunning(bool running);
     void refresh();
-    void paintTime(QPainter& painter, const QRectF& r) const;
-    void paintSpectrum(QPainter& painter, const QRectF& r) const;
+    /// New charts into the views; keepZoom when only the signal changed.
+    void rebuildCharts(bool keepZoom);
+    [[nodiscard]] QString timeReadout(const detail::PlotChart& chart, QPointF value) const;
+    [[nodiscard]] QString spectrumReadout(const detail::PlotChart& chart, QPointF value) const;
 
     strutt::ResponseSpec m_template;
     Signal m_signal = Signal::U;
@@ -104,7 +122,9 @@ private:
     QLabel* m_status = nullptr;
     QProgressBar* m_busy = nullptr;
     QPushButton* m_cancel = nullptr;
-    QWidget* m_canvas = nullptr;
+    PlotView* m_timeView = nullptr;
+    PlotView* m_spectrumView = nullptr;
+    double m_scales[3] = {1, 1, 1};  ///< unit factors of t, the signal and the spectrum (read-outs)
 };
 
 }  // namespace strutt::ui
