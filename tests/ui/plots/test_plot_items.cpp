@@ -18,6 +18,7 @@
 #include "plots/plot_chart.h"
 #include "plots/plot_render.h"
 #include "plots/plot_stack.h"
+#include "plots/plot_style.h"
 
 namespace strutt::ui::detail {
 namespace {
@@ -153,6 +154,23 @@ TEST(CampbellMarks, SitWhereTheMappingSaysColouredByAmplitude) {
     const double rMax = std::clamp(0.35 * chart->plotArea().width() / 10, 2.0, 9.0);
     EXPECT_DOUBLE_EQ(item->radiusOf(item->marks().back()), rMax);
     EXPECT_DOUBLE_EQ(item->radiusOf(item->marks()[1]), std::max(0.9, rMax * std::sqrt(0.1)));
+}
+
+// addCurve's markerRadius is the radius of the drawn disc (the QPainter plots' markers): a row
+// through a marker's centre crosses 2 r + the pen width of colour.
+TEST(PlotChartMarkers, MarkerRadiusIsTheDiscsRadius) {
+    std::unique_ptr<PlotChart> chart(unitChart());
+    const QColor red(214, 39, 40);
+    chart->addCurve({2.0, 5.0, 8.0}, {0.5, 0.5, 0.5}, seriesPen(red, 1.0), 4.0);
+    const QImage image = render(*chart);
+    const QPoint q = chart->toPixel(5.0, 0.5).toPoint();
+    // Along the column through the marker (the line is horizontal): the red extent.
+    int extent = 0;
+    for (int dy = -12; dy <= 12; ++dy) {
+        const QColor c = image.pixelColor(q.x(), q.y() + dy);
+        extent += (c.red() > 180 && c.green() < 120) ? 1 : 0;
+    }
+    EXPECT_NEAR(extent, 2 * 4 + 1, 2);
 }
 
 TEST(PlotStack, AlignsPlotLeftsAndSharesX) {

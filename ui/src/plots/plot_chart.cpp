@@ -201,7 +201,9 @@ QLineSeries* PlotChart::addCurve(const QVector<double>& x, const QVector<double>
     series->setPen(pen);
     if (markerRadius > 0 && n <= 150) {
         series->setPointsVisible(true);
-        series->setMarkerSize(2.0 * markerRadius);
+        // Qt 6.4 draws a line series' points with markerSize as their radius (measured: size 8
+        // gave a 16 px disc, tests/ui/plots/test_plot_items.cpp).
+        series->setMarkerSize(markerRadius);
     }
     c.series = series;
     m_curves.push_back(std::move(c));
