@@ -144,8 +144,12 @@ ResponseView::ResponseView(QWidget* parent) : QWidget(parent), m_job(new detail:
     m_spectrumView->setObjectName(QStringLiteral("responseSpectrumPlot"));
     m_timeView->setMinimumSize(320, 160);
     m_spectrumView->setMinimumSize(320, 110);
-    layout->addWidget(m_timeView, 6);
-    layout->addWidget(m_spectrumView, 4);
+    auto* plots = new QVBoxLayout;
+    plots->setContentsMargins(0, 0, 0, 0);
+    plots->setSpacing(0);  // one white picture, as exported
+    plots->addWidget(m_timeView, 6);
+    plots->addWidget(m_spectrumView, 4);
+    layout->addLayout(plots, 1);
     // Read-outs: the nearest sample in time (binary search in the full record), the nearest bin.
     m_timeView->setReadout([this](const detail::PlotChart& chart, QPointF v) { return timeReadout(chart, v); });
     m_spectrumView->setReadout([this](const detail::PlotChart& chart, QPointF v) { return spectrumReadout(chart, v); });
