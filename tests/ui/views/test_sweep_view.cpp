@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <QImage>
+#include <QProcess>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTemporaryDir>
 #include <QLineSeries>
 #include <QSignalSpy>
 #include <QTest>
@@ -18,6 +22,8 @@
 #include "strutt/scene/scene_io.h"
 #include "strutt/ui/plots/plot_view.h"
 #include "strutt/ui/views/sweep_view.h"
+#include "strutt/ui/window/main_window.h"
+#include "strutt/ui/window/result_views.h"
 
 namespace strutt::ui::test {
 namespace {
@@ -137,6 +143,46 @@ TEST(SweepCharts, CampbellMarksAreTheBinsAboveTheFloorWhereTheMappingSays) {
     QTest::mouseMove(view->viewport(), view->positionOf(QPointF(m.x, m.y)).toPoint());
     EXPECT_TRUE(view->readoutText().contains(QStringLiteral("|U| = %1").arg(QString::number(m.amplitude, 'g', 6))))
         << view->readoutText().toStdString();
+}
+
+// The tool row (Campbell direction, u_rms / peak-to-peak, status, progress, Cancel) never widens a
+// 900 px window, also while a sweep runs (progress bar and Cancel shown), at 100 % and 200 %
+// (issue #13, item 8; Layout.EveryTabFits900x600 checks it only as far as its sweep still runs).
+TEST(SweepCharts, TheToolRowFits900PxWhileASweepRuns) {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.setSettingsFile(dir.filePath(QStringLiteral("settings.ini")));
+    window.setAutosaveDirectory(dir.filePath(QStringLiteral("autosave")));
+    window.setChartResolution({12, 4});
+    auto* views = new ResultViews(&window);
+    ASSERT_TRUE(window.loadPreset(QStringLiteral("liu-parker-table1")));
+    window.resize(900, 600);
+    window.show();
+    window.tabs()->setCurrentWidget(views->tabOf(views->sweep()));
+    SweepSpec longer;
+    longer.fmStart = 1600;
+    longer.fmEnd = 2400;
+    longer.count = 40;
+    longer.periodsPerSpeed = 400;
+    views->sweep()->startSweep(window.scene(), longer);
+    ASSERT_TRUE(views->sweep()->isRunning());
+    QCoreApplication::processEvents();
+    EXPECT_LE(window.minimumSizeHint().width(), 900);
+    EXPECT_EQ(window.width(), 900);
+    views->sweep()->cancel();
+    QTRY_COMPARE_WITH_TIMEOUT(views->sweep()->runsInFlight(), 0, kTimeoutMs);
+}
+
+TEST(SweepCharts, TheToolRowFits900PxWhileASweepRunsAt200Percent) {
+    if (qEnvironmentVariableIsSet("QT_SCALE_FACTOR")) GTEST_SKIP() << "already the scaled run";
+    QProcess child;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("QT_SCALE_FACTOR"), QStringLiteral("2"));
+    child.setProcessEnvironment(env);
+    child.start(QCoreApplication::applicationFilePath(),
+                {QStringLiteral("--gtest_filter=SweepCharts.TheToolRowFits900PxWhileASweepRuns")});
+    ASSERT_TRUE(child.waitForFinished(60000));
+    EXPECT_EQ(child.exitCode(), 0) << child.readAllStandardOutput().toStdString();
 }
 
 }  // namespace

@@ -61,17 +61,18 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent), m_job(new detail::ViewJ
     layout->setContentsMargins(0, 0, 0, 0);
     auto* bar = new QHBoxLayout;
     bar->setContentsMargins(6, 4, 6, 0);
-    bar->addWidget(new QLabel(tr("Campbell diagram of the"), this));
+    bar->addWidget(new QLabel(tr("Campbell:"), this));
     m_direction = new QComboBox(this);
     m_direction->addItem(tr("down sweep"), static_cast<int>(SweepDirection::Down));
     m_direction->addItem(tr("up sweep"), static_cast<int>(SweepDirection::Up));
     connect(m_direction, &QComboBox::currentIndexChanged, this, [this](int index) {
         setCampbellDirection(static_cast<SweepDirection>(m_direction->itemData(index).toInt()));
     });
+    m_direction->setToolTip(tr("The sweep whose spectra the Campbell diagram shows"));
     bar->addWidget(m_direction);
-    bar->addWidget(new QLabel(tr("top:"), this));
+    // Short texts: the bar must fit a 900 px window at 200 % with the progress bar shown.
     m_measureBox = new QComboBox(this);
-    m_measureBox->addItem(tr("RMS u_rms"), static_cast<int>(Measure::Rms));
+    m_measureBox->addItem(tr("u_rms"), static_cast<int>(Measure::Rms));
     m_measureBox->addItem(tr("peak-to-peak"), static_cast<int>(Measure::PeakToPeak));
     m_measureBox->setToolTip(tr("The top plot: u_rms (Eq. 55) or the peak-to-peak u_max − u_min of the DTE"));
     connect(m_measureBox, &QComboBox::currentIndexChanged, this,
@@ -84,7 +85,8 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent), m_job(new detail::ViewJ
     bar->addWidget(m_status, 1);
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, 1000);
-    m_progress->setMaximumWidth(200);
+    m_progress->setMaximumWidth(160);
+    m_progress->setMinimumWidth(60);  // shrinks before it widens the window
     m_progress->setVisible(false);
     bar->addWidget(m_progress);
     m_cancel = new QPushButton(tr("Cancel"), this);
