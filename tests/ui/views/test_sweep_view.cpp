@@ -21,6 +21,7 @@
 #include "plots/plot_render.h"
 #include "strutt/scene/scene_io.h"
 #include "strutt/ui/plots/plot_view.h"
+#include "strutt/ui/views/response_view.h"
 #include "strutt/ui/views/sweep_view.h"
 #include "strutt/ui/window/main_window.h"
 #include "strutt/ui/window/result_views.h"
@@ -143,6 +144,38 @@ TEST(SweepCharts, CampbellMarksAreTheBinsAboveTheFloorWhereTheMappingSays) {
     QTest::mouseMove(view->viewport(), view->positionOf(QPointF(m.x, m.y)).toPoint());
     EXPECT_TRUE(view->readoutText().contains(QStringLiteral("|U| = %1").arg(QString::number(m.amplitude, 'g', 6))))
         << view->readoutText().toStdString();
+}
+
+// A click on the amplitude plot picks the nearest swept speed; in the main window the Response
+// tab then runs the transient there.
+TEST(SweepCharts, AClickPicksTheNearestSpeedAndTheWindowRunsItsTransient) {
+    QTemporaryDir dir;
+    MainWindow window;
+    window.setSettingsFile(dir.filePath(QStringLiteral("settings.ini")));
+    window.setAutosaveDirectory(dir.filePath(QStringLiteral("autosave")));
+    window.setChartResolution({12, 4});
+    auto* views = new ResultViews(&window);
+    ASSERT_TRUE(window.loadPreset(QStringLiteral("liu-parker-table1")));
+    window.resize(900, 600);
+    window.show();
+    views->sweepFrom()->setValue(1600);
+    views->sweepTo()->setValue(2400);
+    views->sweepCount()->setValue(5);
+    views->sweepPeriods()->setValue(20);
+    QSignalSpy done(views->sweep(), &SweepView::finished);
+    window.tabs()->setCurrentWidget(views->tabOf(views->sweep()));
+    ASSERT_TRUE(done.wait(kTimeoutMs));
+    QCoreApplication::processEvents();
+    PlotView* amp = views->sweep()->amplitudeView();
+    QSignalSpy picked(views->sweep(), &SweepView::speedPicked);
+    QSignalSpy response(views->response(), &ResponseView::finished);
+    QTest::mouseClick(amp->viewport(), Qt::LeftButton, Qt::NoModifier, amp->positionOf(QPointF(2210, 1.0)).toPoint());
+    ASSERT_EQ(picked.count(), 1);
+    EXPECT_EQ(picked.front().front().toDouble(), 2200.0);  // speeds 1600, 1800, ..., 2400
+    EXPECT_EQ(window.tabs()->currentWidget(), views->tabOf(views->response()));
+    ASSERT_TRUE(response.count() > 0 || response.wait(kTimeoutMs));
+    ASSERT_TRUE(views->response()->run().has_value());
+    EXPECT_EQ(views->response()->run()->spec.fm, 2200.0);
 }
 
 // The tool row (Campbell direction, u_rms / peak-to-peak, status, progress, Cancel) never widens a

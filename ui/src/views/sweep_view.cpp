@@ -110,6 +110,15 @@ SweepView::SweepView(QWidget* parent) : QWidget(parent), m_job(new detail::ViewJ
         v->setMinimumSize(200, 110);
         connect(v, &PlotView::exportRequested, this, &SweepView::exportRequested);
     }
+    // Pick: the nearest swept speed (both sweeps visit the same speeds).
+    for (PlotView* v : {m_amplitudeView, m_contactView})
+        connect(v, &PlotView::picked, this, [this](QPointF value) {
+            if (!m_result || m_result->up.points.empty()) return;
+            const SweepPoint* best = &m_result->up.points.front();
+            for (const auto& p : m_result->up.points)
+                if (std::abs(p.fm - value.x()) < std::abs(best->fm - value.x())) best = &p;
+            emit speedPicked(best->fm);
+        });
     column->addWidget(m_amplitudeView, 62);
     column->addWidget(m_contactView, 38);
     plots->addLayout(column, 1);

@@ -183,6 +183,7 @@ ResultViews::ResultViews(MainWindow* window) : QObject(window), m_window(window)
     connect(runAccuracy, &QPushButton::clicked, this, [this] { run(m_accuracy); });
     connect(window, &MainWindow::sceneChanged, this, &ResultViews::onSceneChanged);
     connect(window, &MainWindow::pointActivated, this, &ResultViews::showPoint);
+    connect(m_sweep, &SweepView::speedPicked, this, [this](double fm) { m_responseFm->setValue(fm); run(m_response); m_window->tabs()->setCurrentWidget(tabOf(m_response)); });
     connect(tabs, &QTabWidget::currentChanged, this, &ResultViews::onCurrentChanged);
 
     for (QDoubleSpinBox* box : {m_responseFm, m_sweepFrom, m_sweepTo, m_accuracyFm})

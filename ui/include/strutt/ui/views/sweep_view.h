@@ -93,6 +93,9 @@ signals:
     void runningChanged(bool running);
     /// "Export…" in a plot's context menu.
     void exportRequested();
+    /// A click on the amplitude or contact-loss plot: the swept speed nearest to it (the main
+    /// window then shows the transient there).
+    void speedPicked(double fm);
 
 private:
     void setRunning(bool running);
