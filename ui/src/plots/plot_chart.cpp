@@ -58,7 +58,9 @@ public:
     }
     void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override {
         const auto& items = m_chart->legendItems();
-        const QRectF b = box();
+        // The corner search maps up to 4,000 drawn points: once per layout, not per paint.
+        if (!m_boxValid) m_box = box(), m_boxValid = true;
+        const QRectF b = m_box;
         if (b.isEmpty()) return;
         p->save();
         p->setRenderHint(QPainter::Antialiasing);
@@ -97,6 +99,7 @@ public:
     void setPreferLeft(bool left) { m_left = left; }
     void setOutside(bool outside) { m_outside = outside; }
     void refresh() {
+        m_boxValid = false;
         prepareGeometryChange();
         update();
     }
@@ -106,6 +109,8 @@ private:
     bool m_left = false;
     bool m_outside = false;
     mutable double m_textWidth = 0;
+    QRectF m_box;
+    bool m_boxValid = false;
 };
 
 namespace {
@@ -210,7 +215,9 @@ QLineSeries* PlotChart::addCurve(const QVector<double>& x, const QVector<double>
     series->setPen(pen);
     if (markerRadius > 0 && n <= 150) {
         series->setPointsVisible(true);
-        series->setMarkerSize(2.0 * markerRadius);
+        // Qt 6.4 draws a line series' points with markerSize as their radius (measured: size 8
+        // gave a 16 px disc, tests/ui/plots/test_plot_items.cpp).
+        series->setMarkerSize(markerRadius);
     }
     c.series = series;
     m_curves.push_back(std::move(c));
@@ -314,6 +321,12 @@ QGraphicsSimpleTextItem* PlotChart::addTopLabel(double x, const QString& text, c
     });
     m_placers.back()();
     return item;
+}
+
+void PlotChart::addPlacer(std::function<void()> place) {
+    if (isMessage() || !place) return;
+    m_placers.push_back(std::move(place));
+    m_placers.back()();
 }
 
 void PlotChart::placeItems() {
