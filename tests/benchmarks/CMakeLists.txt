@@ -8,3 +8,8 @@ add_executable(strutt_bench_geometry bench_geometry.cpp)
 target_link_libraries(strutt_bench_geometry PRIVATE strutt::core benchmark::benchmark strutt_warnings)
 add_executable(strutt_bench_study bench_study.cpp)
 target_link_libraries(strutt_bench_study PRIVATE strutt::core benchmark::benchmark strutt_warnings)
+if(TARGET strutt_ui)
+  # Paint cost of the Mesh, Modes and Accuracy tabs (docs/PERFORMANCE.md, "Result views: paint cost").
+  add_executable(strutt_bench_views bench_views.cpp)
+  target_link_libraries(strutt_bench_views PRIVATE strutt::ui benchmark::benchmark strutt_warnings)
+endif()
