@@ -13,8 +13,10 @@ add_library(strutt_ui
   src/plots/chart_ticks.cpp
   src/plots/decimate.cpp
   src/plots/plot_axis.cpp
+  src/plots/plot_bars.cpp
   src/plots/plot_chart.cpp
   src/plots/plot_data.cpp
+  src/plots/plot_panels.cpp
   src/plots/plot_render.cpp
   src/plots/plot_style.cpp
   src/plots/plot_view.cpp

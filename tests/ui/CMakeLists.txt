@@ -16,6 +16,7 @@ add_executable(strutt_ui_tests
   views/test_mesh_view_gears.cpp
   window/test_session.cpp
   views/test_views.cpp
+  views/test_mesh_modes_charts.cpp
   window/test_result_views.cpp
   window/test_trust.cpp
   window/test_trust_small.cpp

@@ -4,6 +4,7 @@
 // PNG at 900 x 600 into the test output dir (views-*.png) for a look.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -21,6 +22,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "strutt/model/model.h"
@@ -34,6 +36,10 @@
 #include "strutt/ui/views/modes_view.h"
 #include "strutt/ui/views/response_view.h"
 #include "strutt/ui/views/sweep_view.h"
+#include "strutt/ui/plots/plot_view.h"
+#include "plots/plot_chart.h"
+#include "plots/plot_data.h"
+#include "plots/plot_style.h"
 #include "strutt/accuracy/work_precision.h"
 
 namespace strutt::ui::test {
@@ -471,8 +477,23 @@ TEST(SweepView, PictureOfAHysteresisSweep) {
 
 // ---------------------------------------------------------------- on screen
 
+/// Colour distance (sum of channel differences).
+int colourDistance(const QColor& a, const QColor& b) {
+    return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue());
+}
+
+/// The widget pixel that contains a data value of one of its plots.
+QPoint pixelOf(const QWidget& widget, const PlotView& plot, QPointF value) {
+    const QPointF q = plot.positionOf(value);
+    return plot.viewport()->mapTo(&widget, QPoint(static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y()))));
+}
+QColor pixelAt(const QImage& image, const QWidget& widget, const PlotView& plot, QPointF value) {
+    return image.pixelColor(pixelOf(widget, plot, value));
+}
+
 TEST(ViewWidgets, PaintTheirResultAt900x600) {
-    // The widgets (tool rows + canvas) as the main window will show them, grabbed offscreen.
+    // The widgets (tool rows + plots) as the main window shows them, grabbed offscreen; what they
+    // show is checked through the plots' value <-> pixel mapping.
     const Scene table1 = presetScene("liu-parker-table1");
     const Scene sec5 = presetScene("liu-parker-sec5");
     MeshView mesh;
@@ -481,6 +502,10 @@ TEST(ViewWidgets, PaintTheirResultAt900x600) {
     modes.setScene(sec5);
     AccuracyView accuracy;
     accuracy.setOptions(quickOptions());
+    FloquetSettings inUse;
+    inUse.method = Method::Expm;
+    inUse.tol = 1e-10;
+    accuracy.setSettingInUse(inUse);
     ResponseView response;
     QSignalSpy accuracyDone(&accuracy, &AccuracyView::finished);
     QSignalSpy responseDone(&response, &ResponseView::finished);
@@ -490,14 +515,78 @@ TEST(ViewWidgets, PaintTheirResultAt900x600) {
     ASSERT_TRUE(responseDone.count() > 0 || responseDone.wait(kTimeoutMs));
     const std::pair<QWidget*, const char*> widgets[] = {
         {&mesh, "mesh"}, {&modes, "modes"}, {&accuracy, "accuracy"}, {&response, "response"}};
+    std::map<std::string, QImage> images;
     for (const auto& [w, name] : widgets) {
         w->resize(900, 600);
         w->show();
+        QApplication::processEvents();
         const QImage image = w->grab().toImage();
         EXPECT_EQ(image.size(), QSize(900, 600) * image.devicePixelRatio());
         EXPECT_TRUE(image.save(outputPath(QStringLiteral("views-widget-%1.png").arg(QLatin1String(name)))));
-        w->hide();
+        images[name] = image;
+        if (w != &mesh && w != &modes && w != &accuracy) w->hide();
     }
+
+    // Mesh: k1 at samples in double contact, where it lies apart from k2 and from k_m (in single
+    // contact the dashed k_m is drawn over it), is drawn in k1's colour (the line is antialiased:
+    // nearer to k1's colour than to white and to k2's), and the legend hides no curve point.
+    {
+        const PlotView& plot = *mesh.plotView(MeshView::Stiffness);
+        const auto& samples = mesh.staticResult()->samples;
+        double maxK = 0;
+        for (const auto& s : samples) maxK = std::max(maxK, s.k1 + s.k2 + s.k3);
+        const double factor = detail::unitScale(maxK).factor;
+        int checked = 0;
+        for (std::size_t i = 0; i < samples.size(); i += 25) {
+            const auto& s = samples[i];
+            if (!(s.k1 > 0) || !(s.k2 > 0)) continue;
+            const QPoint k1 = pixelOf(mesh, plot, QPointF(s.phase, s.k1 / factor));
+            if (std::abs(pixelOf(mesh, plot, QPointF(s.phase, s.k2 / factor)).y() - k1.y()) < 6) continue;
+            const QColor c = pixelAt(images["mesh"], mesh, plot, QPointF(s.phase, s.k1 / factor));
+            EXPECT_LT(colourDistance(c, detail::seriesColor(0)), colourDistance(c, Qt::white)) << "phase " << s.phase;
+            EXPECT_LT(colourDistance(c, detail::seriesColor(0)), colourDistance(c, detail::seriesColor(1))) << s.phase;
+            ++checked;
+        }
+        EXPECT_GE(checked, 3);
+        const detail::PlotChart& chart = *plot.plotChart();
+        ASSERT_FALSE(chart.legendRect().isEmpty());
+        for (const QPointF& p : chart.drawnPixels()) EXPECT_FALSE(chart.legendRect().contains(p));
+    }
+    // Modes: mode 1's y1 component is negative and drawn red, its u component positive, blue.
+    {
+        const ModalData& md = *modes.modalData();
+        ASSERT_LT(md.shapes(2, 0), 0.0);
+        double maxAbs = 0;
+        for (int d = 0; d < 5; ++d) maxAbs = std::max(maxAbs, std::abs(md.shapes(d, 0)));
+        const PlotView& plot = *modes.plotView(0);
+        EXPECT_EQ(pixelAt(images["modes"], modes, plot, QPointF(3.0, md.shapes(2, 0) / maxAbs / 2)), QColor(214, 39, 40));
+        EXPECT_EQ(pixelAt(images["modes"], modes, plot, QPointF(1.0, md.shapes(0, 0) / maxAbs / 2)), QColor(31, 119, 180));
+    }
+    // Accuracy: the requested tol's dashed line is the column at x = tol (grey on about half of
+    // the plot's height); the setting in use has its black ring (radius 8 px) about its point.
+    {
+        const PlotView& plot = *accuracy.plotView();
+        const detail::PlotChart& chart = *plot.plotChart();
+        const QImage& image = images["accuracy"];
+        const QPointF top = chart.toValue(chart.plotArea().topLeft()), bottom = chart.toValue(chart.plotArea().bottomLeft());
+        const int x = pixelOf(accuracy, plot, QPointF(1e-10, top.y())).x();
+        const int y0 = pixelOf(accuracy, plot, QPointF(1e-10, top.y())).y();
+        const int y1 = pixelOf(accuracy, plot, QPointF(1e-10, bottom.y())).y();
+        int grey = 0;
+        for (int y = y0 + 2; y < y1 - 2; ++y) {
+            const QColor c = image.pixelColor(x, y);
+            grey += std::abs(c.red() - c.blue()) < 12 && c.red() < 200 ? 1 : 0;
+        }
+        EXPECT_GT(grey, 0.3 * (y1 - y0)) << "tol line at x = " << x;
+        const auto& p = accuracy.result()->points[static_cast<std::size_t>(accuracy.markedPoint())];
+        const QPoint ring = pixelOf(accuracy, plot, QPointF(std::max(p.error, 1e-16), p.seconds));
+        int dark = 0;
+        for (const QPoint d : {QPoint(8, 0), QPoint(-8, 0), QPoint(0, 8), QPoint(0, -8)})
+            dark += image.pixelColor(ring + d).lightness() < 90 ? 1 : 0;
+        EXPECT_GE(dark, 3) << "ring about (" << ring.x() << ", " << ring.y() << ")";
+    }
+    for (QWidget* w : {static_cast<QWidget*>(&mesh), static_cast<QWidget*>(&modes), static_cast<QWidget*>(&accuracy)})
+        w->hide();
 }
 
 // ---------------------------------------------------------------- export

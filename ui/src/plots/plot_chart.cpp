@@ -196,7 +196,7 @@ QLineSeries* PlotChart::addCurve(const QVector<double>& x, const QVector<double>
     series->setPen(pen);
     if (markerRadius > 0 && n <= 150) {
         series->setPointsVisible(true);
-        series->setMarkerSize(2.0 * markerRadius);
+        series->setMarkerSize(markerRadius);  // a QLineSeries' point marker is 2 x markerSize wide (measured, Qt 6.4)
     }
     c.series = series;
     m_curves.push_back(std::move(c));

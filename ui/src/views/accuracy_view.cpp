@@ -1,6 +1,8 @@
 #include "strutt/ui/views/accuracy_view.h"
 
-#include <QFontMetricsF>
+#include <QGraphicsEllipseItem>
+#include <QGraphicsRectItem>
+#include <QGraphicsSimpleTextItem>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QProgressBar>
@@ -8,12 +10,16 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "strutt/model/model.h"
-#include "plots/view_canvas.h"
 #include "jobs/view_job.h"
-#include "plots/view_plot.h"
+#include "plots/plot_chart.h"
+#include "plots/plot_panels.h"
+#include "plots/plot_render.h"
+#include "plots/plot_style.h"
+#include "strutt/ui/plots/plot_view.h"
 
 namespace strutt::ui {
 namespace {
@@ -21,6 +27,8 @@ namespace {
 using detail::AxisSpec;
 using detail::Extent;
 using detail::LegendItem;
+using detail::PlotChart;
+using detail::seriesColor;
 
 /// The axis floor: an error below it (exact agreement with the reference, error 0 included) is
 /// drawn on the floor and said to be "below 1e-16", never given a made-up value (issue #13).
@@ -85,8 +93,11 @@ AccuracyView::AccuracyView(QWidget* parent)
     bar->addWidget(m_busy);
     bar->addWidget(m_cancel);
     layout->addLayout(bar);
-    m_canvas = new detail::ViewCanvas([this](QPainter& p, const QRectF& r) { paintExport(p, r); }, this);
-    layout->addWidget(m_canvas, 1);
+    m_plot = new PlotView(this);
+    m_plot->setMinimumSize(160, 120);
+    m_plot->setReadout([this](const PlotChart& chart, QPointF v) { return readout(chart, v); });
+    layout->addWidget(m_plot, 1);
+    m_plot->setPlotChart(buildChart().release());
 }
 
 AccuracyView::~AccuracyView() { delete m_job; }
@@ -110,7 +121,41 @@ void AccuracyView::setRunning(bool running) {
 void AccuracyView::refresh() {
     m_status->setText(m_message);
     m_status->setToolTip(m_message);
-    m_canvas->update();
+    // A new result, or only the mark: the zoom stays where the home ranges stay.
+    m_plot->setPlotChart(buildChart().release(), true);
+    detail::settle(m_plot);
+}
+
+QString AccuracyView::readout(const PlotChart& chart, QPointF value) const {
+    if (!m_result) return {};
+    // The point nearest to the cursor on the plot (in pixels), with what it costs and gives.
+    const QPointF cursor = chart.toPixel(value.x(), value.y());
+    double best = 24.0 * 24.0;  // within 24 px
+    int found = -1;
+    for (std::size_t i = 0; i < m_result->points.size(); ++i) {
+        const auto& p = m_result->points[i];
+        if (!std::isfinite(p.error) || !(p.seconds > 0)) continue;
+        const QPointF q = chart.toPixel(std::max(p.error, kErrorFloor), p.seconds);
+        const double d = (q.x() - cursor.x()) * (q.x() - cursor.x()) + (q.y() - cursor.y()) * (q.y() - cursor.y());
+        if (d < best) best = d, found = static_cast<int>(i);
+    }
+    if (found < 0) return {};
+    const auto& p = m_result->points[static_cast<std::size_t>(found)];
+    const QString error = belowFloor(p.error) ? QStringLiteral("below 1e-16") : QString::number(p.error, 'g', 3);
+    return QStringLiteral("%1 %2\nerror %3 (estimate %4)\n%5 s per monodromy, %6 matrix products")
+        .arg(methodText(p.method), QString::fromStdString(p.setting), error)
+        .arg(QString::number(p.errorEstimate, 'g', 3))
+        .arg(QString::number(p.seconds, 'g', 3))
+        .arg(p.matrixProducts);
+}
+
+void AccuracyView::paintExport(QPainter& painter, const QRectF& target) const {
+    auto chart = buildChart();
+    detail::copyZoom(m_plot, *chart);
+    painter.save();
+    painter.fillRect(target, Qt::white);
+    detail::paintChart(painter, target, *chart);
+    painter.restore();
 }
 
 void AccuracyView::start(const Scene& scene, double fm) {
@@ -155,11 +200,46 @@ void AccuracyView::cancel() {
     refresh();
 }
 
-void AccuracyView::paintExport(QPainter& painter, const QRectF& target) const {
-    if (!m_result) {
-        detail::paintMessage(painter, target, m_message);
-        return;
+namespace {
+
+/// A text with a translucent white box over the plot (items owned by the chart), placed in
+/// scene pixels from the chart's value <-> pixel mapping whenever the plot area or a range changes.
+struct PlotLabel {
+    QGraphicsRectItem* box = nullptr;
+    QGraphicsSimpleTextItem* text = nullptr;
+    [[nodiscard]] QSizeF size() const { return text->boundingRect().size(); }
+    void setTopLeft(QPointF p, bool visible) const {
+        text->setPos(p);
+        box->setRect(QRectF(p, size()).adjusted(-2, 0, 2, 0));
+        text->setVisible(visible);
+        box->setVisible(visible);
     }
+};
+
+PlotLabel makeLabel(PlotChart& chart, const QString& text, const QColor& color, int boxAlpha) {
+    PlotLabel l;
+    l.box = new QGraphicsRectItem(&chart);
+    l.box->setPen(Qt::NoPen);
+    l.box->setBrush(QColor(255, 255, 255, boxAlpha));
+    l.box->setZValue(4.8);  // above the series (4), below the legend (5.5)
+    l.text = new QGraphicsSimpleTextItem(text, &chart);
+    l.text->setFont(detail::plotFont(detail::kPlotLegendPt));
+    l.text->setBrush(color);
+    l.text->setZValue(4.9);
+    return l;
+}
+
+void onLayout(PlotChart& chart, const std::function<void()>& place) {
+    QObject::connect(&chart, &QChart::plotAreaChanged, &chart, place);
+    QObject::connect(chart.axisX(), &QCategoryAxis::rangeChanged, &chart, place);
+    QObject::connect(chart.axisY(), &QCategoryAxis::rangeChanged, &chart, place);
+    place();
+}
+
+}  // namespace
+
+std::unique_ptr<PlotChart> AccuracyView::buildChart() const {
+    if (!m_result) return std::make_unique<PlotChart>(m_message);
     const auto& points = m_result->points;
     // One curve per method, in the order the methods first appear.
     std::vector<Method> order;
@@ -178,9 +258,12 @@ void AccuracyView::paintExport(QPainter& painter, const QRectF& target) const {
     const QString title = QStringLiteral("Work-precision: %1%2").arg(name, gear ? QStringLiteral(", fm = %1").arg(m_resultFm) : QString());
     const int mark = markFor(*m_result, m_inUse);
     if (tolDriven(m_inUse)) ex.add(m_inUse.tol, true);
-    const auto f = detail::paintFrame(painter, target, title,
-                                      detail::axis(QStringLiteral("relative monodromy error ‖Φ − Φ_ref‖ / ‖Φ_ref‖ (vs expm at 1e-15)"), true),
-                                      ex, detail::axis(QStringLiteral("seconds per monodromy (median wall time, s)"), true), ey);
+    auto chart = std::make_unique<PlotChart>(
+        title, detail::axis(QStringLiteral("relative monodromy error ‖Φ − Φ_ref‖ / ‖Φ_ref‖ (vs expm at 1e-15)"), true), ex,
+        detail::axis(QStringLiteral("seconds per monodromy (median wall time, s)"), true), ey);
+    PlotChart* c = chart.get();
+    // Room at the right for the last decade's label, centred on the plot's right edge.
+    c->setMargins(c->margins() + QMargins(0, 0, 12, 0));
     QVector<LegendItem> legend;
     bool anyBelow = false;
     for (const auto& p : points) anyBelow = anyBelow || belowFloor(p.error);
@@ -195,89 +278,80 @@ void AccuracyView::paintExport(QPainter& painter, const QRectF& target) const {
     }
     for (std::size_t i = 0; i < order.size(); ++i) {
         if (same[i] == i) continue;
-        const QColor c = detail::seriesColor(static_cast<int>(i));
+        const QColor col = seriesColor(static_cast<int>(i));
         const auto& [x, y] = curves[order[i]];
-        detail::drawCurve(painter, f, x, y, QPen(c, 1.0 * f.scale, Qt::DashLine), 0.0);
-        painter.save();
-        painter.setRenderHint(QPainter::Antialiasing);
-        painter.setClipRect(f.plot.adjusted(-1, -1, 1, 1));
-        painter.setPen(QPen(c, 1.2 * f.scale));
-        painter.setBrush(Qt::NoBrush);
-        for (qsizetype k = 0; k < std::min(x.size(), y.size()); ++k)
-            if (f.okX(x[k]) && f.okY(y[k])) painter.drawEllipse(f.map(x[k], y[k]), 5 * f.scale, 5 * f.scale);
-        painter.restore();
+        c->addCurve(x, y, detail::seriesPen(col, 1.0, Qt::DashLine));
+        c->addMarkers(x, y, col, 10.0, QPen(col, 1.2), false);
     }
     for (std::size_t i = 0; i < order.size(); ++i) {
-        const QColor c = detail::seriesColor(static_cast<int>(i));
+        const QColor col = seriesColor(static_cast<int>(i));
         if (same[i] != i) {
             legend.push_back({QStringLiteral("%1 (same errors as %2)").arg(methodText(order[i]), methodText(order[same[i]])),
-                              c, LegendItem::Dashed});
+                              col, LegendItem::Dashed});
             continue;
         }
         const auto& [x, y] = curves[order[i]];
-        detail::drawCurve(painter, f, x, y, QPen(c, 1.8 * f.scale), 2.8);
-        legend.push_back({methodText(order[i]), c, LegendItem::Line});
+        c->addCurve(x, y, detail::seriesPen(col, 1.8), 2.8);
+        legend.push_back({methodText(order[i]), col, LegendItem::Line});
     }
-    painter.save();
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setFont(detail::plotFont(painter));
-    const QFontMetricsF fm(painter.font(), painter.device());
+    const QColor grey(90, 90, 90), dark(60, 60, 60);
     // Errors below the floor: said so at the floor (the plot's left edge), where they are drawn.
-    if (anyBelow && f.okX(kErrorFloor)) {
-        const double x = f.px(kErrorFloor);
-        painter.setPen(QPen(QColor(90, 90, 90), 1.0 * f.scale, Qt::DotLine));
-        painter.drawLine(QPointF(x, f.plot.top()), QPointF(x, f.plot.bottom()));
-        const QString t = QStringLiteral("◀ below 1e-16");
-        const QRectF box(x + 3 * f.scale, f.plot.top() + 3 * f.scale, fm.horizontalAdvance(t) + 4 * f.scale, fm.height());
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(QColor(255, 255, 255, 220));
-        painter.drawRect(box);
-        painter.setPen(QColor(60, 60, 60));
-        painter.drawText(box, Qt::AlignCenter, t);
+    if (anyBelow) {
+        c->addVerticalLine(kErrorFloor, QPen(grey, 1.0, Qt::DotLine));
+        const PlotLabel label = makeLabel(*c, QStringLiteral("◀ below 1e-16"), dark, 220);
+        onLayout(*c, [c, label] {
+            const QPointF q = c->toPixel(kErrorFloor, 1.0);
+            const QRectF pa = c->plotArea();
+            label.setTopLeft(QPointF(q.x() + 5, pa.top() + 3), q.x() >= pa.left() - 0.5 && q.x() <= pa.right());
+        });
     }
-    // The requested tolerance: a vertical line at error = tol.
-    if (tolDriven(m_inUse) && f.okX(m_inUse.tol)) {
-        const double x = f.px(m_inUse.tol);
-        if (x >= f.plot.left() && x <= f.plot.right()) {
-            painter.setPen(QPen(QColor(90, 90, 90), 1.2 * f.scale, Qt::DashLine));
-            painter.drawLine(QPointF(x, f.plot.top()), QPointF(x, f.plot.bottom()));
-            painter.setPen(QColor(60, 60, 60));
-            const QString t = QStringLiteral("tol in use %1").arg(m_inUse.tol, 0, 'g', 3);
-            const double w = fm.horizontalAdvance(t);
-            const double tx = x + 4 * f.scale + w > f.plot.right() ? x - 4 * f.scale - w : x + 4 * f.scale;
-            painter.drawText(QPointF(tx, f.plot.bottom() - 6 * f.scale), t);
-        }
-        legend.push_back({QStringLiteral("requested tol"), QColor(90, 90, 90), LegendItem::Dashed});
+    // The requested tolerance: a dashed vertical line at error = tol, labelled at the bottom.
+    if (tolDriven(m_inUse) && m_inUse.tol > 0) {
+        c->addVerticalLine(m_inUse.tol, QPen(grey, 1.2, Qt::DashLine));
+        const PlotLabel label = makeLabel(*c, QStringLiteral("tol in use %1").arg(m_inUse.tol, 0, 'g', 3), dark, 0);
+        const double tol = m_inUse.tol;
+        onLayout(*c, [c, label, tol] {
+            const QPointF q = c->toPixel(tol, 1.0);
+            const QRectF pa = c->plotArea();
+            const QSizeF sz = label.size();
+            const double x = q.x() + 4 + sz.width() > pa.right() ? q.x() - 4 - sz.width() : q.x() + 4;
+            label.setTopLeft(QPointF(x, pa.bottom() - 4 - sz.height()), q.x() >= pa.left() && q.x() <= pa.right());
+        });
+        legend.push_back({QStringLiteral("requested tol"), grey, LegendItem::Dashed});
     }
+    // The setting in use: a black ring on its point, with what it costs and gives.
     if (mark >= 0) {
         const auto& p = points[static_cast<std::size_t>(mark)];
         const double e = std::max(p.error, kErrorFloor);
-        if (f.okX(e) && f.okY(p.seconds)) {
-            const QPointF q = f.map(e, p.seconds);
-            painter.setPen(QPen(Qt::black, 2.2 * f.scale));
-            painter.setBrush(Qt::NoBrush);
-            painter.drawEllipse(q, 8 * f.scale, 8 * f.scale);
-            const QString error = belowFloor(p.error) ? QStringLiteral("below 1e-16") : QString::number(p.error, 'g', 2);
-            const QString t = QStringLiteral("in use: %1 %2 → error %3, %4 s")
-                                  .arg(methodText(m_inUse.method), settingText(m_inUse), error)
-                                  .arg(p.seconds, 0, 'g', 2);
-            const double w = fm.horizontalAdvance(t);
-            double tx = q.x() + 12 * f.scale;
-            if (tx + w > f.plot.right()) tx = q.x() - 12 * f.scale - w;
-            tx = std::max(tx, f.plot.left() + 2 * f.scale);
-            const double ty = std::clamp(q.y() - 10 * f.scale, f.plot.top() + fm.height(), f.plot.bottom() - 4 * f.scale);
-            painter.setPen(Qt::NoPen);
-            painter.setBrush(QColor(255, 255, 255, 220));
-            painter.drawRect(QRectF(tx - 2 * f.scale, ty - fm.ascent(), w + 4 * f.scale, fm.height()));
-            painter.setPen(Qt::black);
-            painter.drawText(QPointF(tx, ty), t);
-        }
+        // An item, not a QScatterSeries: Qt 6.4 places a scatter marker pen-width / 2 up and left
+        // of its point (measured: 1.1 px for this 2.2 px pen).
+        auto* ring = new QGraphicsEllipseItem(QRectF(-8, -8, 16, 16), c);
+        ring->setPen(QPen(Qt::black, 2.2));
+        ring->setBrush(Qt::NoBrush);
+        ring->setZValue(4.7);
+        const QString error = belowFloor(p.error) ? QStringLiteral("below 1e-16") : QString::number(p.error, 'g', 2);
+        const QString t = QStringLiteral("in use: %1 %2 → error %3, %4 s")
+                              .arg(methodText(m_inUse.method), settingText(m_inUse), error)
+                              .arg(p.seconds, 0, 'g', 2);
+        const PlotLabel label = makeLabel(*c, t, Qt::black, 220);
+        const double seconds = p.seconds;
+        onLayout(*c, [c, label, ring, e, seconds] {
+            const QPointF q = c->toPixel(e, seconds);
+            const QRectF pa = c->plotArea();
+            const QSizeF sz = label.size();
+            double x = q.x() + 12;
+            if (x + sz.width() > pa.right()) x = q.x() - 12 - sz.width();
+            x = std::max(x, pa.left() + 2);
+            const double y = std::clamp(q.y() - 10 - sz.height() * 0.8, pa.top() + 2, pa.bottom() - 4 - sz.height());
+            label.setTopLeft(QPointF(x, y), pa.adjusted(-1, -1, 1, 1).contains(q));
+            ring->setPos(q);
+            ring->setVisible(pa.adjusted(-1, -1, 1, 1).contains(q));
+        });
         legend.push_back({QStringLiteral("setting in use"), Qt::black, LegendItem::Marker});
     }
-    painter.restore();
-    detail::drawLegend(painter, f, legend);
+    c->setLegendItems(legend);
+    return chart;
 }
-
 QString AccuracyView::csvText() const {
     if (!m_result) return {};
     using detail::csvNumber;

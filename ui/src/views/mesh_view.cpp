@@ -1,15 +1,23 @@
 #include "strutt/ui/views/mesh_view.h"
 
 #include <QFontMetricsF>
+#include <QHBoxLayout>
+#include <QPaintEvent>
+#include <QPainter>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
 #include <limits>
 
+#include "plots/plot_bars.h"
+#include "plots/plot_chart.h"
+#include "plots/plot_panels.h"
+#include "plots/plot_render.h"
+#include "plots/plot_style.h"
 #include "strutt/model/model.h"
-#include "plots/view_canvas.h"
-#include "plots/view_plot.h"
+#include "strutt/ui/plots/plot_view.h"
 
 namespace strutt::ui {
 namespace {
@@ -17,7 +25,9 @@ namespace {
 using detail::AxisSpec;
 using detail::Extent;
 using detail::LegendItem;
+using detail::PlotChart;
 using detail::seriesColor;
+using detail::seriesPen;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -27,13 +37,59 @@ QString unitText(const Scene& scene, const detail::UnitScale& u, const char* siU
     return isSi(scene) ? u.prefix + QString::fromUtf8(siUnit) : QStringLiteral("dimensionless");
 }
 
+QString num(double v) { return QString::number(v, 'g', 4); }
+
+/// The gear drawing on screen: paints what the export paints in its rectangle.
+class GearsCanvas : public QWidget {
+public:
+    GearsCanvas(std::function<void(QPainter&, const QRectF&)> paint, QWidget* parent)
+        : QWidget(parent), m_paint(std::move(paint)) {
+        setMinimumSize(120, 90);
+        setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        QPainter p(this);
+        p.fillRect(rect(), Qt::white);
+        m_paint(p, QRectF(rect()));
+    }
+
+private:
+    std::function<void(QPainter&, const QRectF&)> m_paint;
+};
+
+/// Index of the sample nearest to phase (the samples sit at phases i / n, core staticAnalysis).
+std::size_t nearestSample(const StaticResult& r, double phase) {
+    const auto n = static_cast<double>(r.samples.size());
+    const double i = std::round(std::clamp(phase, 0.0, 1.0) * n);
+    return std::min(r.samples.size() - 1, static_cast<std::size_t>(std::max(0.0, i)));
+}
+
 }  // namespace
 
 MeshView::MeshView(QWidget* parent) : QWidget(parent) {
-    auto* layout = new QVBoxLayout(this);
+    auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(new detail::ViewCanvas([this](QPainter& p, const QRectF& r) { paintExport(p, r); }, this));
+    layout->setSpacing(0);
+    for (auto*& column : m_columns) {
+        column = new QVBoxLayout;
+        column->setSpacing(0);
+        layout->addLayout(column, 1);
+    }
+    for (int p = 0; p < PanelCount; ++p) {
+        auto* view = new PlotView(this);
+        view->setMinimumSize(120, 90);  // four panels fit a 900 x 600 window at 200 % (issue #13)
+        const auto panel = static_cast<Panel>(p);
+        view->setReadout([this, panel](const PlotChart&, QPointF v) { return readout(panel, v); });
+        m_plots[p] = view;
+    }
+    m_gearsWidget = new GearsCanvas([this](QPainter& p, const QRectF& r) { paintGears(p, r); }, this);
+    m_plots[Stiffness]->setPlotChart(new PlotChart(m_message));
+    arrange();
 }
+
+MeshView::~MeshView() = default;
 
 void MeshView::setSamples(int samples) { m_samples = std::max(1, samples); }
 void MeshView::setHarmonicCount(int count) { m_harmonicCount = std::max(1, count); }
@@ -60,39 +116,92 @@ void MeshView::setScene(const Scene& scene) {
             m_message = QStringLiteral("Cannot analyse the mesh: %1").arg(QString::fromStdString(e.what()));
         }
     }
+    // Only the data changed: the zoom stays where the home ranges stay.
+    for (int p = 0; p < PanelCount; ++p) m_plots[p]->setPlotChart(buildChart(static_cast<Panel>(p)).release(), true);
+    arrange();
+    for (PlotView* view : m_plots) detail::settle(view);
+    m_gearsWidget->update();
     emit resultChanged();
-    update();
-    for (QWidget* child : findChildren<QWidget*>()) child->update();
+}
+
+void MeshView::arrange() {
+    // Lumped: stiffness and deflection left, arms and harmonics right. Geometry scenes: the gears
+    // (3/5 of the height) over the stiffness left; arms, deflection, harmonics right.
+    for (QVBoxLayout* column : m_columns)
+        while (column->count() > 0) delete column->takeAt(0);
+    const bool result = m_static.has_value();
+    const bool gears = result && m_gears.has_value();
+    m_gearsWidget->setVisible(gears);
+    for (int p = 1; p < PanelCount; ++p) m_plots[p]->setVisible(result);
+    if (!result) {
+        m_columns[0]->addWidget(m_plots[Stiffness], 1);
+        static_cast<QHBoxLayout*>(layout())->setStretch(1, 0);  // the message fills the view
+        layout()->activate();
+        return;
+    }
+    if (gears) {
+        m_columns[0]->addWidget(m_gearsWidget, 3);
+        m_columns[0]->addWidget(m_plots[Stiffness], 2);
+        m_columns[1]->addWidget(m_plots[Arms], 1);
+        m_columns[1]->addWidget(m_plots[Deflection], 1);
+        m_columns[1]->addWidget(m_plots[Harmonics], 1);
+    } else {
+        m_columns[0]->addWidget(m_plots[Stiffness], 1);
+        m_columns[0]->addWidget(m_plots[Deflection], 1);
+        m_columns[1]->addWidget(m_plots[Arms], 1);
+        m_columns[1]->addWidget(m_plots[Harmonics], 1);
+    }
+    static_cast<QHBoxLayout*>(layout())->setStretch(1, 1);
+    layout()->activate();  // now: a grab right after setScene (--screenshot) shows the new layout
+}
+
+std::unique_ptr<PlotChart> MeshView::buildChart(Panel panel) const {
+    if (!m_static) return std::make_unique<PlotChart>(panel == Stiffness ? m_message : QString());
+    switch (panel) {
+        case Stiffness: return stiffnessChart();
+        case Arms: return armsChart();
+        case Deflection: return deflectionChart();
+        case Harmonics: return harmonicsChart();
+        case PanelCount: break;
+    }
+    return nullptr;
 }
 
 void MeshView::paintExport(QPainter& painter, const QRectF& target) const {
-    if (!m_static) {
-        detail::paintMessage(painter, target, m_message);
-        return;
+    std::unique_ptr<PlotChart> charts[PanelCount];
+    for (int p = 0; p < PanelCount; ++p) {
+        charts[p] = buildChart(static_cast<Panel>(p));
+        detail::copyZoom(m_plots[p], *charts[p]);
     }
     painter.save();
     painter.fillRect(target, Qt::white);
-    const double w = target.width() / 2, h = target.height() / 2;
-    if (m_gears) {
-        // Geometry scenes: the gears in mesh with the per-pair stiffness under them (left),
-        // arms, deflection and harmonics stacked on the right.
-        const double hg = target.height() * 0.6, h3 = target.height() / 3;
-        paintGears(painter, QRectF(target.left(), target.top(), w, hg));
-        paintStiffness(painter, QRectF(target.left(), target.top() + hg, w, target.height() - hg));
-        paintArms(painter, QRectF(target.left() + w, target.top(), w, h3));
-        paintDeflection(painter, QRectF(target.left() + w, target.top() + h3, w, h3));
-        paintHarmonics(painter, QRectF(target.left() + w, target.top() + 2 * h3, w, h3));
+    if (!m_static) {
+        detail::paintChart(painter, target, *charts[Stiffness]);
         painter.restore();
         return;
     }
-    paintStiffness(painter, QRectF(target.left(), target.top(), w, h));
-    paintArms(painter, QRectF(target.left() + w, target.top(), w, h));
-    paintDeflection(painter, QRectF(target.left(), target.top() + h, w, h));
-    paintHarmonics(painter, QRectF(target.left() + w, target.top() + h, w, h));
+    const double w = target.width() / 2, h = target.height() / 2;
+    const double x0 = target.left(), y0 = target.top();
+    std::vector<detail::PlotPanel> panels;
+    if (m_gears) {
+        // The screen's proportions: gears 3/5 of the height over the stiffness; three panels right.
+        const double hg = target.height() * 0.6, h3 = target.height() / 3;
+        paintGears(painter, QRectF(x0, y0, w, hg));
+        panels = {{QRectF(x0, y0 + hg, w, target.height() - hg), charts[Stiffness].get(), 0},
+                  {QRectF(x0 + w, y0, w, h3), charts[Arms].get(), 1},
+                  {QRectF(x0 + w, y0 + h3, w, h3), charts[Deflection].get(), 1},
+                  {QRectF(x0 + w, y0 + 2 * h3, w, target.height() - 2 * h3), charts[Harmonics].get(), 1}};
+    } else {
+        panels = {{QRectF(x0, y0, w, h), charts[Stiffness].get(), 0},
+                  {QRectF(x0 + w, y0, w, h), charts[Arms].get(), 1},
+                  {QRectF(x0, y0 + h, w, target.height() - h), charts[Deflection].get(), 0},
+                  {QRectF(x0 + w, y0 + h, w, target.height() - h), charts[Harmonics].get(), 1}};
+    }
+    detail::paintPanels(painter, panels);
     painter.restore();
 }
 
-void MeshView::paintStiffness(QPainter& painter, const QRectF& r) const {
+std::unique_ptr<PlotChart> MeshView::stiffnessChart() const {
     const auto& samples = m_static->samples;
     const int pairs = m_static->pairCount;
     double maxK = 0;
@@ -114,21 +223,22 @@ void MeshView::paintStiffness(QPainter& painter, const QRectF& r) const {
     Extent ex;
     ex.add(0.0);
     ex.add(1.0);
-    AxisSpec ax = detail::axis(QStringLiteral("mesh phase t / T"), false, false, true);
-    AxisSpec ay = detail::axis(QStringLiteral("stiffness (%1)").arg(unitText(m_scene, u, "N/m")), false, true);
-    const auto f = detail::paintFrame(painter, r, QStringLiteral("Tooth-pair stiffness with friction bending"), ax, ex,
-                                      ay, ey);
+    auto chart = std::make_unique<PlotChart>(
+        QStringLiteral("Tooth-pair stiffness with friction bending"),
+        detail::axis(QStringLiteral("mesh phase t / T"), false, false, true), ex,
+        detail::axis(QStringLiteral("stiffness (%1)").arg(unitText(m_scene, u, "N/m")), false, true), ey);
     QVector<LegendItem> legend;
     for (int i = 0; i < pairs; ++i) {
-        detail::drawCurve(painter, f, phase, k[i], QPen(seriesColor(i), 2.0 * f.scale));
+        chart->addCurve(phase, k[i], seriesPen(seriesColor(i), 2.0));
         legend.push_back({QStringLiteral("k%1 (pair %1)").arg(i + 1), seriesColor(i), LegendItem::Line});
     }
-    detail::drawCurve(painter, f, phase, km, QPen(Qt::black, 1.4 * f.scale, Qt::DashLine));
+    chart->addCurve(phase, km, seriesPen(Qt::black, 1.4, Qt::DashLine));
     legend.push_back({QStringLiteral("k_m = Σ k_i"), Qt::black, LegendItem::Dashed});
-    detail::drawLegend(painter, f, legend);
+    chart->setLegendItems(legend);
+    return chart;
 }
 
-void MeshView::paintArms(QPainter& painter, const QRectF& r) const {
+std::unique_ptr<PlotChart> MeshView::armsChart() const {
     const auto& samples = m_static->samples;
     const int pairs = m_static->pairCount;
     double maxL = 0;
@@ -150,18 +260,20 @@ void MeshView::paintArms(QPainter& painter, const QRectF& r) const {
     Extent ex;
     ex.add(0.0);
     ex.add(1.0);
-    AxisSpec ax = detail::axis(QStringLiteral("mesh phase t / T"), false, false, true);
-    AxisSpec ay = detail::axis(QStringLiteral("friction arm l_i (%1)").arg(unitText(m_scene, u, "m")), false, true);
-    const auto f = detail::paintFrame(painter, r, QStringLiteral("Friction moment arms (in contact)"), ax, ex, ay, ey);
+    auto chart = std::make_unique<PlotChart>(
+        QStringLiteral("Friction moment arms (in contact)"),
+        detail::axis(QStringLiteral("mesh phase t / T"), false, false, true), ex,
+        detail::axis(QStringLiteral("friction arm l_i (%1)").arg(unitText(m_scene, u, "m")), false, true), ey);
     QVector<LegendItem> legend;
     for (int i = 0; i < pairs; ++i) {
-        detail::drawCurve(painter, f, phase, l[i], QPen(seriesColor(i), 2.0 * f.scale));
+        chart->addCurve(phase, l[i], seriesPen(seriesColor(i), 2.0));
         legend.push_back({QStringLiteral("l%1").arg(i + 1), seriesColor(i), LegendItem::Line});
     }
-    detail::drawLegend(painter, f, legend);
+    chart->setLegendItems(legend);
+    return chart;
 }
 
-void MeshView::paintDeflection(QPainter& painter, const QRectF& r) const {
+std::unique_ptr<PlotChart> MeshView::deflectionChart() const {
     const auto& samples = m_static->samples;
     double maxW = 0;
     for (const auto& s : samples) maxW = std::max({maxW, std::abs(s.dWFriction), std::abs(s.dWNoBending)});
@@ -179,70 +291,103 @@ void MeshView::paintDeflection(QPainter& painter, const QRectF& r) const {
     Extent ex;
     ex.add(0.0);
     ex.add(1.0);
-    AxisSpec ax = detail::axis(QStringLiteral("mesh phase t / T"), false, false, true);
-    AxisSpec ay = detail::axis(QStringLiteral("ΔW (%1)").arg(unitText(m_scene, u, "m")), false, true);
-    const auto f = detail::paintFrame(painter, r, QStringLiteral("Mesh deflection variation (vs frictionless)"), ax, ex,
-                                      ay, ey);
+    auto chart = std::make_unique<PlotChart>(
+        QStringLiteral("Mesh deflection variation (vs frictionless)"),
+        detail::axis(QStringLiteral("mesh phase t / T"), false, false, true), ex,
+        detail::axis(QStringLiteral("ΔW (%1)").arg(unitText(m_scene, u, "m")), false, true), ey);
     if (maxW == 0.0 && m_scene.load.torque == 0.0) {
-        painter.save();
-        painter.setFont(detail::plotFont(painter));
-        painter.setPen(QColor(90, 90, 90));
-        painter.drawText(f.plot.adjusted(0, f.plot.height() * 0.55, 0, 0), Qt::AlignHCenter | Qt::AlignTop,
-                         QStringLiteral("no load torque (T1 = 0): no static deflection"));
-        painter.restore();
+        const QString t = QStringLiteral("no load torque (T1 = 0): no static deflection");
+        const double width = QFontMetricsF(detail::plotFont(detail::kPlotLegendPt)).horizontalAdvance(t);
+        // Under the zero line, centred (axisRange widens the zero extent to [-1.08, 1.08]).
+        chart->addText(0.5, -0.12, t, QPointF(-width / 2, 0), QColor(90, 90, 90));
     }
-    detail::drawCurve(painter, f, phase, wf, QPen(seriesColor(1), 2.0 * f.scale));
-    detail::drawCurve(painter, f, phase, wn, QPen(seriesColor(0), 2.0 * f.scale, Qt::DashLine));
-    detail::drawLegend(painter, f,
-                       {{QStringLiteral("friction moment + bending"), seriesColor(1), LegendItem::Line},
-                        {QStringLiteral("friction moment only (β = 0)"), seriesColor(0), LegendItem::Dashed}});
+    chart->addCurve(phase, wf, seriesPen(seriesColor(1), 2.0));
+    chart->addCurve(phase, wn, seriesPen(seriesColor(0), 2.0, Qt::DashLine));
+    chart->setLegendItems({{QStringLiteral("friction moment + bending"), seriesColor(1), LegendItem::Line},
+                           {QStringLiteral("friction moment only (β = 0)"), seriesColor(0), LegendItem::Dashed}});
+    return chart;
 }
 
-void MeshView::paintHarmonics(QPainter& painter, const QRectF& r) const {
-    const MeshHarmonics& h = *m_harmonics;
-    const int count = h.count();
-    const double k = h.kMean > 0 ? h.kMean : 1.0;
-    struct Group {
-        const std::vector<std::complex<double>>* values;
-        QString name;
-    };
-    QVector<Group> groups;
+namespace {
+
+struct HarmonicGroup {
+    const std::vector<std::complex<double>>* values;
+    QString name;
+};
+
+QVector<HarmonicGroup> harmonicGroups(const MeshHarmonics& h) {
+    QVector<HarmonicGroup> groups;
     if (!h.theta.empty()) groups.push_back({&h.theta, QStringLiteral("|Θ_s| / k̄ (stiffness, Eq. 30)")});
     if (!h.A.empty()) groups.push_back({&h.A, QStringLiteral("|A_s| / k̄ (friction moment)")});
     if (!h.chi.empty()) groups.push_back({&h.chi, QStringLiteral("|χ_s| / k̄ (friction force)")});
+    return groups;
+}
+
+}  // namespace
+
+std::unique_ptr<PlotChart> MeshView::harmonicsChart() const {
+    const MeshHarmonics& h = *m_harmonics;
+    const int count = h.count();
+    const double k = h.kMean > 0 ? h.kMean : 1.0;
+    const auto groups = harmonicGroups(h);
+    if (groups.isEmpty())
+        return std::make_unique<PlotChart>(
+            QStringLiteral("Mesh-function harmonics: ε = 0 and μ = 0, the mesh functions are constant"));
     Extent ex, ey;
     ex.add(0.5);
     ex.add(count + 0.5);
     ey.add(0.0);
-    for (const auto& g : groups)
-        for (int s = 1; s <= count; ++s) ey.add(std::abs((*g.values)[static_cast<std::size_t>(s)]) / k);
-    AxisSpec ax = detail::axis(QStringLiteral("harmonic s (frequency s·fm)"), false, false, true);
-    AxisSpec ay = detail::axis(QStringLiteral("|F_s| / k̄ (dimensionless)"), false, true);
-    const auto f = detail::paintFrame(painter, r, QStringLiteral("Mesh-function harmonics"), ax, ex, ay, ey);
-    if (groups.isEmpty()) {
-        detail::paintMessage(painter, f.plot.adjusted(2, 2, -2, -2),
-                             QStringLiteral("ε = 0 and μ = 0: the mesh functions are constant"));
-        return;
-    }
-    painter.save();
-    painter.setClipRect(f.plot);
-    const double slot = (f.px(1.0) - f.px(0.0)) * 0.8;
-    const double barW = slot / groups.size();
+    QVector<detail::BarGroup> bars;
     QVector<LegendItem> legend;
     for (int g = 0; g < groups.size(); ++g) {
-        const QColor c = seriesColor(g);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(c);
+        detail::BarGroup bar;
+        bar.color = seriesColor(g);
         for (int s = 1; s <= count; ++s) {
-            const double v = std::abs((*groups[g].values)[static_cast<std::size_t>(s)]) / k;
-            const double x = f.px(s) - slot / 2 + g * barW;
-            painter.drawRect(QRectF(QPointF(x, f.py(v)), QPointF(x + barW * 0.92, f.py(0.0))));
-            for (double yy = f.py(v); yy < f.py(0.0); yy += 4 * f.scale) f.noteDrawn(QPointF(x + barW * 0.46, yy));
+            bar.values.push_back(std::abs((*groups[g].values)[static_cast<std::size_t>(s)]) / k);
+            ey.add(bar.values.back());
         }
-        legend.push_back({groups[g].name, c, LegendItem::Box});
+        bars.push_back(bar);
+        legend.push_back({groups[g].name, bar.color, LegendItem::Box});
     }
-    painter.restore();
-    detail::drawLegend(painter, f, legend);
+    AxisSpec ax = detail::axis(QStringLiteral("harmonic s (frequency s·fm)"), false, false, true);
+    for (int s = 1; s <= count; ++s) ax.categories.push_back(QString::number(s));
+    auto chart = std::make_unique<PlotChart>(QStringLiteral("Mesh-function harmonics"), ax, ex,
+                                             detail::axis(QStringLiteral("|F_s| / k̄ (dimensionless)"), false, true), ey);
+    detail::addBars(*chart, bars, false);
+    chart->setLegendItems(legend);
+    return chart;
+}
+
+QString MeshView::readout(Panel panel, QPointF v) const {
+    if (!m_static) return {};
+    if (panel == Harmonics) {
+        if (!m_harmonics) return {};
+        const int s = static_cast<int>(std::lround(v.x()));
+        if (s < 1 || s > m_harmonics->count()) return {};
+        const double k = m_harmonics->kMean > 0 ? m_harmonics->kMean : 1.0;
+        QString text = QStringLiteral("s = %1 (frequency %1 fm)").arg(s);
+        for (const auto& g : harmonicGroups(*m_harmonics))
+            text += QStringLiteral("\n%1 = %2").arg(g.name.section(QLatin1Char(' '), 0, 2),
+                                                   num(std::abs((*g.values)[static_cast<std::size_t>(s)]) / k));
+        return text;
+    }
+    const StaticSample& s = m_static->samples[nearestSample(*m_static, v.x())];
+    const bool si = isSi(m_scene);
+    QString text = QStringLiteral("t / T = %1").arg(num(s.phase));
+    const double ks[3] = {s.k1, s.k2, s.k3}, ls[3] = {s.l1, s.l2, s.l3};
+    const int pairs = m_static->pairCount;
+    if (panel == Stiffness) {
+        for (int i = 0; i < pairs; ++i) text += QStringLiteral("\nk%1 = %2").arg(i + 1).arg(num(ks[i]));
+        text += QStringLiteral("\nk_m = %1%2").arg(num(s.k1 + s.k2 + s.k3), si ? QStringLiteral(" N/m") : QString());
+    } else if (panel == Arms) {
+        for (int i = 0; i < pairs; ++i)
+            if (ks[i] > 0) text += QStringLiteral("\nl%1 = %2%3").arg(i + 1).arg(num(ls[i]), si ? QStringLiteral(" m") : QString());
+    } else {
+        const QString unit = si ? QStringLiteral(" m") : QString();
+        text += QStringLiteral("\nΔW = %1%2 (friction moment + bending)").arg(num(s.dWFriction), unit);
+        text += QStringLiteral("\nΔW = %1%2 (β = 0)").arg(num(s.dWNoBending), unit);
+    }
+    return text;
 }
 
 QString MeshView::csvText() const {

@@ -1,6 +1,7 @@
 // MeshView's gear drawing for geometry scenes: both gears' involute teeth in mesh, true to
 // scale (one scale for x and y), the base and pitch circles, the line of action T1 T2 with
 // the points A-E of core spurGeometry and the single-contact zone B-D.
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
@@ -8,7 +9,8 @@
 #include <numbers>
 
 #include "strutt/ui/views/mesh_view.h"
-#include "plots/view_plot.h"
+#include "plots/plot_render.h"
+#include "plots/plot_style.h"
 
 namespace strutt::ui {
 namespace {
@@ -60,29 +62,39 @@ QPainterPath gearOutline(const SpurPairDesign& d, const SpurPairGeometry& g, int
 
 }  // namespace
 
-void MeshView::paintGears(QPainter& painter, const QRectF& r) const {
+void MeshView::paintGears(QPainter& painter, const QRectF& target) const {
     const auto& g = *m_gears;
     const auto& d = m_scene.geometry->design;
-    const double scale = detail::deviceScale(painter);
     const double aw = g.workingPressureAngle, a = g.centreDistance;
     const double rw1 = g.baseRadius[0] / std::cos(aw), rw2 = g.baseRadius[1] / std::cos(aw);
 
+    // Drawn in 96-dpi scene pixels like the charts beside it (plot_style.h fonts and pens), the
+    // painter scaled to the device (PNG at any DPI, SVG, screen).
+    const double scale = detail::deviceScale(painter);
     painter.save();
+    painter.translate(target.topLeft());
+    painter.scale(scale, scale);
+    const QRectF r(QPointF(0, 0), target.size() / scale);
     painter.setRenderHint(QPainter::Antialiasing);
-    QFont font = painter.font();
-    font.setPointSizeF(9.0);
-    painter.setFont(font);
-    const QFontMetricsF fm(font);
-    const double titleH = fm.height() * 1.6;
+    // Title and subtitle as the charts' titles, elided in narrow panels.
+    const QFont titleFont = detail::plotFont(detail::kPlotTitlePt, true);
+    const QFont font = detail::plotFont(detail::kPlotLegendPt);
+    const QFontMetricsF tm(titleFont), fm(font);
     painter.setPen(Qt::black);
-    painter.drawText(QRectF(r.left(), r.top(), r.width(), titleH), Qt::AlignCenter,
-                     QStringLiteral("Gears in mesh (true to scale), ε_α = %1, a = %2 mm, α_w = %3°")
-                         .arg(g.contactRatio, 0, 'f', 3)
-                         .arg(a * 1e3, 0, 'f', 2)
-                         .arg(aw * 180.0 / std::numbers::pi, 0, 'f', 2));
+    painter.setFont(titleFont);
+    painter.drawText(QRectF(r.left(), r.top() + 6, r.width(), tm.height()), Qt::AlignCenter,
+                     tm.elidedText(QStringLiteral("Gears in mesh (true to scale)"), Qt::ElideRight, r.width() - 8));
+    painter.setFont(font);
+    const QString sub = QStringLiteral("ε_α = %1, a = %2 mm, α_w = %3°")
+                            .arg(g.contactRatio, 0, 'f', 3)
+                            .arg(a * 1e3, 0, 'f', 2)
+                            .arg(aw * 180.0 / std::numbers::pi, 0, 'f', 2);
+    painter.drawText(QRectF(r.left(), r.top() + 6 + tm.height(), r.width(), fm.height()), Qt::AlignCenter,
+                     fm.elidedText(sub, Qt::ElideRight, r.width() - 8));
+    const double titleH = 8 + tm.height() + fm.height();
 
     // One scale for x and y: the whole pair (pinion centre at 0, gear centre at a) fits.
-    const QRectF area = r.adjusted(8 * scale, titleH, -8 * scale, -8 * scale);
+    const QRectF area = r.adjusted(8, titleH, -8, -8);
     const double left = -g.tipRadius[0], right = a + g.tipRadius[1];
     const double half = std::max(g.tipRadius[0], g.tipRadius[1]);
     const double px = std::min(area.width() / (right - left), area.height() / (2 * half));
@@ -103,24 +115,24 @@ void MeshView::paintGears(QPainter& painter, const QRectF& r) const {
         QTransform gearAt;
         gearAt.translate(a, 0);
         QPainterPath p2 = toView.map(gearAt.map(gearOutline(d, g, 1, theta2)));
-        painter.setPen(QPen(line1, 1.0 * scale));
+        painter.setPen(QPen(line1, 1.0));
         painter.setBrush(fill1);
         painter.drawPath(p1);
-        painter.setPen(QPen(line2, 1.0 * scale));
+        painter.setPen(QPen(line2, 1.0));
         painter.setBrush(fill2);
         painter.drawPath(p2);
     }
     // Base circles (dashed) and working pitch circles (dotted).
     painter.setBrush(Qt::NoBrush);
     const auto circle = [&](double cx, double radius, Qt::PenStyle style, const QColor& color) {
-        painter.setPen(QPen(color, 0.8 * scale, style));
+        painter.setPen(QPen(color, 0.8, style));
         painter.drawEllipse(view(cx, 0), radius * px, radius * px);
     };
     circle(0, g.baseRadius[0], Qt::DashLine, line1);
     circle(a, g.baseRadius[1], Qt::DashLine, line2);
     circle(0, rw1, Qt::DotLine, Qt::darkGray);
     circle(a, rw2, Qt::DotLine, Qt::darkGray);
-    painter.setPen(QPen(Qt::darkGray, 0.8 * scale, Qt::DashDotLine));
+    painter.setPen(QPen(Qt::darkGray, 0.8, Qt::DashDotLine));
     painter.drawLine(view(0, 0), view(a, 0));
 
     // Line of action: T1 = r_b1 (cos α_w, sin α_w), direction u = (sin α_w, -cos α_w) toward
@@ -130,21 +142,21 @@ void MeshView::paintGears(QPainter& painter, const QRectF& r) const {
     const auto onPath = [&](double s) { return view(c.x() + s * u.x(), c.y() + s * u.y()); };
     const QPointF t1 = view(g.baseRadius[0] * std::cos(aw), g.baseRadius[0] * std::sin(aw));
     const QPointF t2 = view(a - g.baseRadius[1] * std::cos(aw), -g.baseRadius[1] * std::sin(aw));
-    painter.setPen(QPen(Qt::black, 1.0 * scale));
+    painter.setPen(QPen(Qt::black, 1.0));
     painter.drawLine(t1, t2);
     // The path of contact A-E (double contact A-B and D-E), the single-contact zone B-D bold.
     const auto& s = g.path;
-    painter.setPen(QPen(QColor(0x2e, 0x7d, 0x32), 3.0 * scale, Qt::SolidLine, Qt::FlatCap));
+    painter.setPen(QPen(QColor(0x2e, 0x7d, 0x32), 3.0, Qt::SolidLine, Qt::FlatCap));
     painter.drawLine(onPath(s.A), onPath(s.E));
-    painter.setPen(QPen(QColor(0xc6, 0x28, 0x28), 5.0 * scale, Qt::SolidLine, Qt::FlatCap));
+    painter.setPen(QPen(QColor(0xc6, 0x28, 0x28), 5.0, Qt::SolidLine, Qt::FlatCap));
     painter.drawLine(onPath(s.B), onPath(s.D));
     // Labels beside the line (offset along its normal, away from the pinion).
     const QPointF normal(std::cos(aw), std::sin(aw));
-    const double offset = 10 * scale;
+    const double offset = 10;
     const auto mark = [&](const QPointF& p, const QString& text) {
         painter.setPen(Qt::NoPen);
         painter.setBrush(Qt::black);
-        painter.drawEllipse(p, 2.2 * scale, 2.2 * scale);
+        painter.drawEllipse(p, 2.2, 2.2);
         painter.setPen(Qt::black);
         const QPointF at = p + QPointF(normal.x() * offset, -normal.y() * offset);
         painter.drawText(QRectF(at.x() - 20, at.y() - fm.height() / 2, 40, fm.height()),
@@ -159,18 +171,18 @@ void MeshView::paintGears(QPainter& painter, const QRectF& r) const {
     mark(t2, QStringLiteral("T2"));
 
     // Legend.
-    const double lx = area.left() + 4 * scale, ly0 = area.bottom() - 3 * fm.height();
+    const double lx = area.left() + 4, ly0 = area.bottom() - 3 * fm.height();
     const auto legend = [&](int row, const QPen& pen, const QString& text) {
         const double y = ly0 + row * fm.height();
         painter.setPen(pen);
-        painter.drawLine(QPointF(lx, y), QPointF(lx + 18 * scale, y));
+        painter.drawLine(QPointF(lx, y), QPointF(lx + 18, y));
         painter.setPen(Qt::black);
-        painter.drawText(QPointF(lx + 24 * scale, y + fm.ascent() / 2 - 1), text);
+        painter.drawText(QPointF(lx + 24, y + fm.ascent() / 2 - 1), text);
     };
-    legend(0, QPen(QColor(0x2e, 0x7d, 0x32), 3.0 * scale),
+    legend(0, QPen(QColor(0x2e, 0x7d, 0x32), 3.0),
            QStringLiteral("path of contact A–E (double contact A–B, D–E)"));
-    legend(1, QPen(QColor(0xc6, 0x28, 0x28), 5.0 * scale), QStringLiteral("single contact B–D"));
-    legend(2, QPen(Qt::darkGray, 0.8 * scale, Qt::DashLine),
+    legend(1, QPen(QColor(0xc6, 0x28, 0x28), 5.0), QStringLiteral("single contact B–D"));
+    legend(2, QPen(Qt::darkGray, 0.8, Qt::DashLine),
            QStringLiteral("base circles; dotted: pitch circles"));
     painter.restore();
 }

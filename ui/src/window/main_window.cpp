@@ -32,6 +32,7 @@
 #include "strutt/ui/stability/chart_job_runner.h"
 #include "strutt/ui/plots/export_dialog.h"
 #include "strutt/ui/plots/exportable_view.h"
+#include "strutt/ui/plots/plot_view.h"
 #include "strutt/ui/editor/scene_editor.h"
 #include "strutt/ui/window/session.h"
 #include "strutt/ui/stability/stability_chart_view.h"
@@ -134,6 +135,7 @@ bool MainWindow::addResultView(QWidget* view, const QString& title) {
     }
     m_tabs->addTab(view, title);
     m_views.push_back({view, exportable});
+    for (auto* plot : view->findChildren<PlotView*>()) connect(plot, &PlotView::exportRequested, this, &MainWindow::exportDialog);
     return true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Line plots (work-precision diagrams, harmonics against a parameter) painted with QPainter, so
-// they render offscreen from the CLI (QGuiApplication) and in the GUI alike.
+// strutt-cli's line plots (work-precision diagrams, sweeps, `plot` of a CSV column against
+// another): a Qt Charts PlotChart (issue #14) rendered by paintChart, the one render path of the
+// GUI's exports, offscreen under the CLI's QApplication (a QChart needs one, QT-CHARTS.md §2).
 
 #include <QImage>
 #include <QPainter>
@@ -21,7 +22,9 @@ struct LinePlotOptions {
     double dpi = 96;
 };
 
-/// Paints axes, grid, one coloured polyline with markers per series and a legend into target.
+/// Paints axes, grid, one coloured line per series (with markers up to 150 points) and the boxed
+/// legend into target; text and pens scale with the painter's device DPI (options.dpi is the
+/// resolution renderLinePlot gives its image).
 void paintLinePlot(QPainter& painter, const QRectF& target, const QVector<PlotSeries>& series,
                    const LinePlotOptions& options);
 [[nodiscard]] QImage renderLinePlot(const QVector<PlotSeries>& series, const LinePlotOptions& options);

@@ -3,10 +3,12 @@
 // frequency (core computeWorkPrecision: every Floquet method over its accuracy range, true
 // relative monodromy error against the expm 1e-15 reference vs median seconds per monodromy,
 // log-log, one curve per method, DiffEqDevTools style), computed in the background, with the
-// Floquet setting in use (method + tol) marked on it.
+// Floquet setting in use (method + tol) marked on it. The diagram is a Qt Charts log-log plot
+// (issue #14, QT-CHARTS.md §5) in a PlotView: zoom, pan, the nearest point's numbers on hover.
 
 #include <QString>
 #include <QWidget>
+#include <memory>
 #include <optional>
 
 #include "strutt/floquet/floquet.h"
@@ -20,10 +22,12 @@ class QPushButton;
 
 namespace strutt::ui {
 
+class PlotView;
 namespace detail {
 template <class Result>
 class ViewJob;
-}
+class PlotChart;
+}  // namespace detail
 
 class AccuracyView : public QWidget, public ExportableView {
     Q_OBJECT
@@ -53,6 +57,11 @@ public:
     /// The point marked as the setting in use (index into result()->points), or -1.
     [[nodiscard]] int markedPoint() const;
     [[nodiscard]] QString message() const { return m_message; }
+    /// The diagram on screen.
+    [[nodiscard]] PlotView* plotView() const { return m_plot; }
+    /// A fresh chart of the result (home zoom): one line with markers per method, the requested
+    /// tol dashed, the setting in use ringed and labelled; a message chart without a result.
+    [[nodiscard]] std::unique_ptr<detail::PlotChart> buildChart() const;
 
     // ExportableView
     [[nodiscard]] QString exportName() const override { return QStringLiteral("work-precision"); }
@@ -70,6 +79,7 @@ signals:
 private:
     void setRunning(bool running);
     void refresh();
+    QString readout(const detail::PlotChart& chart, QPointF value) const;
 
     strutt::WorkPrecisionOptions m_options;
     strutt::FloquetSettings m_inUse;
@@ -81,7 +91,7 @@ private:
     QLabel* m_status = nullptr;
     QProgressBar* m_busy = nullptr;
     QPushButton* m_cancel = nullptr;
-    QWidget* m_canvas = nullptr;
+    PlotView* m_plot = nullptr;
 };
 
 }  // namespace strutt::ui

@@ -3,18 +3,28 @@
 // and the static mesh deflection variation with and without friction bending (Liu & Parker
 // Figs. 2-3, core staticAnalysis), and the Fourier harmonics |Theta_s|, |A_s|, |chi_s| of the
 // mesh functions (core meshHarmonics, Eq. 30). Computed synchronously in setScene (cheap).
+// Each panel is a Qt Charts plot (issue #14) in a PlotView (zoom, pan, read-out of the nearest
+// sample, context menu); geometry scenes add the gear drawing (QPainter, true to scale).
 
 #include <QString>
 #include <QWidget>
+#include <memory>
 #include <optional>
 
 #include "strutt/geometry/spur.h"
-#include "strutt/stability/perturbation.h"
-#include "strutt/scene/scene.h"
 #include "strutt/model/static_analysis.h"
+#include "strutt/scene/scene.h"
+#include "strutt/stability/perturbation.h"
 #include "strutt/ui/plots/exportable_view.h"
 
+class QVBoxLayout;
+
 namespace strutt::ui {
+
+class PlotView;
+namespace detail {
+class PlotChart;
+}
 
 class MeshView : public QWidget, public ExportableView {
     Q_OBJECT
@@ -23,7 +33,11 @@ public:
     static constexpr int kDefaultSamples = 500;   ///< phases per period (as strutt-cli static)
     static constexpr int kDefaultHarmonics = 10;  ///< s = 1..10 in the bar chart
 
+    /// The chart panels, in this order.
+    enum Panel { Stiffness, Arms, Deflection, Harmonics, PanelCount };
+
     explicit MeshView(QWidget* parent = nullptr);
+    ~MeshView() override;
 
     /// Recomputes everything for scene. A Hill scene or an invalid scene shows a message and
     /// leaves no exportable result.
@@ -41,9 +55,17 @@ public:
         return m_gears;
     }
 
+    /// The panel on screen (its chart: plotView(p)->plotChart()); without a result the first
+    /// panel shows the message and the others are hidden.
+    [[nodiscard]] PlotView* plotView(Panel panel) const { return m_plots[panel]; }
+    /// A fresh chart of a panel from the result (what the screen shows at home zoom); a message
+    /// chart without a result.
+    [[nodiscard]] std::unique_ptr<detail::PlotChart> buildChart(Panel panel) const;
+
     // ExportableView
     [[nodiscard]] QString exportName() const override { return QStringLiteral("mesh"); }
     [[nodiscard]] bool hasExportableResult() const override { return m_static.has_value(); }
+    /// The panels' charts with the zoom on screen (and the gear drawing), as laid out on screen.
     void paintExport(QPainter& painter, const QRectF& target) const override;
     /// "phase,k1,k2[,k3],l1,l2[,l3],dW_friction,dW_no_bending" rows as strutt-cli static (k3, l3
     /// only for c > 2), a blank line, then "s,km_re,km_im,Lm_re,Lm_im,Lmu_re,Lmu_im,theta_abs,
@@ -54,10 +76,13 @@ signals:
     void resultChanged();
 
 private:
-    void paintStiffness(QPainter& painter, const QRectF& r) const;
-    void paintArms(QPainter& painter, const QRectF& r) const;
-    void paintDeflection(QPainter& painter, const QRectF& r) const;
-    void paintHarmonics(QPainter& painter, const QRectF& r) const;
+    std::unique_ptr<detail::PlotChart> stiffnessChart() const;
+    std::unique_ptr<detail::PlotChart> armsChart() const;
+    std::unique_ptr<detail::PlotChart> deflectionChart() const;
+    std::unique_ptr<detail::PlotChart> harmonicsChart() const;
+    /// The nearest sample's values under the cursor (phase panels) or the harmonic's bars.
+    QString readout(Panel panel, QPointF value) const;
+    void arrange();
     /// The two gears in mesh, true to scale, with the line of action T1 T2, the points A-E
     /// and the single-contact zone B-D (mesh_view_gears.cpp).
     void paintGears(QPainter& painter, const QRectF& r) const;
@@ -69,6 +94,9 @@ private:
     std::optional<strutt::MeshHarmonics> m_harmonics;
     std::optional<strutt::geometry::SpurPairGeometry> m_gears;
     QString m_message = QStringLiteral("No scene");
+    PlotView* m_plots[PanelCount] = {};
+    QWidget* m_gearsWidget = nullptr;
+    QVBoxLayout* m_columns[2] = {};
 };
 
 }  // namespace strutt::ui
