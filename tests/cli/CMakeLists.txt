@@ -1,7 +1,7 @@
 # CLI tests (added with strutt-cli): run the strutt-cli binary against the contract of
 # shared/docs/CLI.md. GoogleTest, labelled "cli".
 add_executable(strutt_cli_tests test_cli.cpp test_cli_geometry.cpp test_cli_static_response.cpp test_cli_sweep.cpp
-               test_cli_study.cpp test_cli_chart_bounds.cpp cli_runner.cpp)
+               test_cli_study.cpp test_cli_chart_bounds.cpp test_cli_plot_png.cpp cli_runner.cpp)
 target_link_libraries(strutt_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
                       strutt_warnings)
 target_compile_definitions(strutt_cli_tests PRIVATE STRUTT_CLI="$<TARGET_FILE:strutt-cli>")

@@ -6,6 +6,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 add_executable(strutt_ui_tests
   test_main.cpp
   plots/test_plot_chart.cpp
+  plots/test_line_plot.cpp
   stability/test_chart_render.cpp
   stability/test_chart_geometry.cpp
   stability/test_chart_view.cpp
