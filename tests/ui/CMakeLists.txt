@@ -18,6 +18,7 @@ add_executable(strutt_ui_tests
   window/test_session.cpp
   views/test_views.cpp
   views/test_mesh_modes_charts.cpp
+  views/test_accuracy_view.cpp
   window/test_result_views.cpp
   window/test_trust.cpp
   window/test_trust_small.cpp
