@@ -12,4 +12,5 @@ if(TARGET strutt_ui)
   # Paint cost of the Mesh, Modes and Accuracy tabs (docs/PERFORMANCE.md, "Result views: paint cost").
   add_executable(strutt_bench_views bench_views.cpp)
   target_link_libraries(strutt_bench_views PRIVATE strutt::ui benchmark::benchmark strutt_warnings)
+  target_include_directories(strutt_bench_views PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 endif()

@@ -14,6 +14,7 @@
 #include "strutt/ui/views/accuracy_view.h"
 #include "strutt/ui/views/mesh_view.h"
 #include "strutt/ui/views/modes_view.h"
+#include "plots/plot_chart.h"
 
 namespace {
 
@@ -91,6 +92,15 @@ void BM_MeshExportTable1(benchmark::State& state) {
     benchExport(state, *meshView("liu-parker-table1"));
 }
 BENCHMARK(BM_MeshExportTable1)->Unit(benchmark::kMillisecond);
+
+/// What the export spends on building the four charts (no layout, no paint).
+void BM_MeshBuildChartsTable1(benchmark::State& state) {
+    auto view = meshView("liu-parker-table1");
+    for (auto _ : state)
+        for (int p = 0; p < MeshView::PanelCount; ++p)
+            benchmark::DoNotOptimize(view->buildChart(static_cast<MeshView::Panel>(p)));
+}
+BENCHMARK(BM_MeshBuildChartsTable1)->Unit(benchmark::kMillisecond);
 
 void BM_MeshExportFzg(benchmark::State& state) {
     benchExport(state, *meshView("fzg-type-c"));
