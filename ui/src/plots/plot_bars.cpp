@@ -52,6 +52,7 @@ QAbstractBarSeries* addBars(PlotChart& chart, const QVector<BarGroup>& groups, b
         for (int k = 0; k < groups.size(); ++k) {
             if (i >= groups[k].values.size() || !std::isfinite(groups[k].values[i])) continue;
             const double v = groups[k].values[i];
+            if (v == 0.0) continue;  // no bar: nothing for the legend to hide
             const double cx =
                 stacked ? i + 1.0 : groupedBarCentre(i, k, static_cast<int>(groups.size()), width);
             double& b = base[v < 0 ? 1 : 0];

@@ -349,6 +349,7 @@ std::unique_ptr<PlotChart> MeshView::harmonicsChart() const {
         bars.push_back(bar);
         legend.push_back({groups[g].name, bar.color, LegendItem::Box});
     }
+    ey.add(1.3 * ey.hi);  // headroom for the legend over the tallest bars (s = 1, 2)
     AxisSpec ax = detail::axis(QStringLiteral("harmonic s (frequency s·fm)"), false, false, true);
     for (int s = 1; s <= count; ++s) ax.categories.push_back(QString::number(s));
     auto chart = std::make_unique<PlotChart>(QStringLiteral("Mesh-function harmonics"), ax, ex,
