@@ -31,6 +31,10 @@ namespace {
 
 using detail::PlotChart;
 
+struct TickAxisRange {
+    double lo, hi;
+};
+
 /// The first QLineSeries of chart with a visible pen: the curves in the order they were added.
 std::vector<QLineSeries*> curves(const PlotChart& chart) {
     std::vector<QLineSeries*> out;
@@ -208,6 +212,27 @@ TEST(MeshCharts, HoverReadsTheNearestSampleAndZoomReachesTheExport) {
     };
     EXPECT_TRUE(differs(QRect(0, 0, 450, 300)));
     EXPECT_FALSE(differs(QRect(450, 0, 450, 600)));
+}
+
+TEST(MeshCharts, ANewResultKeepsTheZoomOnlyWhereTheHomeRangesStay) {
+    Scene scene = presetScene("liu-parker-sec5");
+    MeshView view;
+    view.setScene(scene);
+    PlotView* plot = view.plotView(MeshView::Stiffness);
+    plot->plotChart()->zoomAbout(plot->plotChart()->toPixel(0.5, 500.0), 0.5);
+    const double x0 = plot->plotChart()->axisX()->min(), y0 = plot->plotChart()->axisY()->min();
+    // The same scene again (an edit the mesh does not read): the zoom stays.
+    view.setScene(scene);
+    EXPECT_EQ(plot->plotChart()->axisX()->min(), x0);
+    EXPECT_EQ(plot->plotChart()->axisY()->min(), y0);
+    // A stiffer mesh: same phase axis, new stiffness range: the whole new curve is shown (the old
+    // zoom's y range would cut it).
+    scene.mesh.kMean *= 2;
+    view.setScene(scene);
+    const TickAxisRange y{plot->plotChart()->axisY()->min(), plot->plotChart()->axisY()->max()};
+    EXPECT_EQ(y.lo, plot->plotChart()->axisY()->homeMin());
+    EXPECT_EQ(y.hi, plot->plotChart()->axisY()->homeMax());
+    EXPECT_EQ(plot->plotChart()->axisX()->min(), 0.0);
 }
 
 TEST(ModesCharts, ShapeBarsCarryTheirSignColourAtTheMappedPixels) {

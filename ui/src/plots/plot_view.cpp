@@ -45,7 +45,9 @@ void PlotView::setPlotChart(detail::PlotChart* chart, bool keepZoom) {
     detail::PlotChart* old = m_chart;
     const bool sameHome = keepZoom && old != nullptr && chart != nullptr && !old->isMessage() && !chart->isMessage() &&
                           old->axisX()->homeMin() == chart->axisX()->homeMin() &&
-                          old->axisX()->homeMax() == chart->axisX()->homeMax();
+                          old->axisX()->homeMax() == chart->axisX()->homeMax() &&
+                          old->axisY()->homeMin() == chart->axisY()->homeMin() &&
+                          old->axisY()->homeMax() == chart->axisY()->homeMax();
     double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
     if (sameHome) x0 = old->axisX()->min(), x1 = old->axisX()->max(), y0 = old->axisY()->min(), y1 = old->axisY()->max();
     m_readoutText = nullptr;
