@@ -268,6 +268,10 @@ TEST(ModesCharts, ShapeBarsCarryTheirSignColourAtTheMappedPixels) {
     // The energy panel: one bar per mode, rotational blue, translational grey.
     auto energy = view.buildChart(view.panelCount() - 1);
     const QImage image = render(*energy, QSize(400, 300));
+    // Its legend hides no bar (modes 4 and 5 have none: their corner is free).
+    ASSERT_FALSE(energy->legendRect().isEmpty());
+    for (const QPointF& p : energy->drawnPixels())
+        EXPECT_FALSE(energy->legendRect().adjusted(-4, -4, 4, 4).contains(p)) << p.x() << ", " << p.y();
     for (std::size_t m = 0; m < md.frequency.size(); ++m) {
         const double v = 100.0 * md.meshEnergyFraction[m];
         const QPointF middle = energy->toPixel(static_cast<double>(m) + 1, v / 2);

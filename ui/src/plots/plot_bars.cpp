@@ -2,6 +2,7 @@
 
 #include <QBarSeries>
 #include <QBarSet>
+#include <QFontMetricsF>
 #include <QGraphicsSimpleTextItem>
 #include <QStackedBarSeries>
 #include <algorithm>
@@ -76,8 +77,11 @@ QGraphicsSimpleTextItem* addCornerText(PlotChart& chart, const QString& text, do
     item->setFont(plotFont(kPlotLegendPt));
     item->setBrush(Qt::black);
     item->setZValue(5);
-    auto place = [&chart, item, inset] {
-        item->setPos(chart.plotArea().topLeft() + QPointF(inset, inset * 0.5));
+    auto place = [&chart, item, text, inset] {
+        const QRectF pa = chart.plotArea();
+        // Elided in narrow plots (200 % scaling), never past the plot's right edge.
+        item->setText(QFontMetricsF(item->font()).elidedText(text, Qt::ElideRight, std::max(0.0, pa.width() - 2 * inset)));
+        item->setPos(pa.topLeft() + QPointF(inset, inset * 0.5));
     };
     QObject::connect(&chart, &QChart::plotAreaChanged, &chart, place);
     place();

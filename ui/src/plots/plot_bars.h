@@ -36,7 +36,8 @@ QAbstractBarSeries* addBars(PlotChart& chart, const QVector<BarGroup>& groups, b
 /// The x centre of group g's bar in category index i (x = i + 1) for grouped bars of n groups.
 [[nodiscard]] double groupedBarCentre(int i, int g, int n, double width = 0.8);
 
-/// Text in the plot's top left corner (inset by pixels), kept there on resize and zoom.
+/// Text in the plot's top left corner (inset by pixels), kept there on resize and zoom, elided
+/// to the plot's width.
 QGraphicsSimpleTextItem* addCornerText(PlotChart& chart, const QString& text, double inset = 4.0);
 
 }  // namespace strutt::ui::detail

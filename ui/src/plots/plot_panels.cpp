@@ -1,7 +1,10 @@
 #include "plots/plot_panels.h"
 
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
+#include <QTextDocumentFragment>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "plots/plot_chart.h"
@@ -19,6 +22,36 @@ void copyZoom(const PlotView* shown, PlotChart& fresh) {
     if (!same(s->axisX(), fresh.axisX()) || !same(s->axisY(), fresh.axisY())) return;
     fresh.axisX()->setRange(s->axisX()->min(), s->axisX()->max());
     fresh.axisY()->setRange(s->axisY()->min(), s->axisY()->max());
+}
+
+namespace {
+
+/// font at the largest of 100 %, 95 %, ..., 75 % of size (pixels) at which text fits length.
+QFont fitted(QFont font, double size, const QString& text, double length) {
+    for (double k = 1.0; k >= 0.74; k -= 0.05) {
+        font.setPixelSize(std::max(1, static_cast<int>(std::lround(size * k))));
+        if (QFontMetricsF(font).horizontalAdvance(text) <= length) break;
+    }
+    return font;
+}
+
+}  // namespace
+
+void fitTitles(PlotChart& chart) {
+    const QFont title = chart.titleFont(), label = chart.isMessage() ? QFont() : chart.axisX()->titleFont();
+    const double titleSize = title.pixelSize(), labelSize = label.pixelSize();
+    auto fit = [&chart, title, label, titleSize, labelSize] {
+        const QSizeF size = chart.size();
+        if (size.width() < 10) return;
+        const QString plainTitle = QTextDocumentFragment::fromHtml(chart.title()).toPlainText();
+        if (!plainTitle.isEmpty()) chart.setTitleFont(fitted(title, titleSize, plainTitle, size.width() - 20));
+        if (chart.isMessage()) return;
+        // The axis titles run along the plot: about the chart's size less the other axis' labels.
+        chart.axisX()->setTitleFont(fitted(label, labelSize, chart.axisX()->spec().label, size.width() - 70));
+        chart.axisY()->setTitleFont(fitted(label, labelSize, chart.axisY()->spec().label, size.height() - 100));
+    };
+    QObject::connect(&chart, &QGraphicsWidget::geometryChanged, &chart, fit);
+    fit();
 }
 
 void settle(PlotView* view) {

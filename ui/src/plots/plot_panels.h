@@ -28,6 +28,11 @@ struct PlotPanel {
 /// home ranges (the same data extent); otherwise fresh keeps its home ranges.
 void copyZoom(const PlotView* shown, PlotChart& fresh);
 
+/// Narrow charts (small panels, 200 % scaling) keep their title and axis titles whole where they
+/// can: each is shrunk down to 75 % of its size to fit the chart's width (y: its height), and only
+/// then elided by Qt, as the QPainter plots did. Redone whenever the chart is resized.
+void fitTitles(PlotChart& chart);
+
 /// Lays the chart of view out now at the view's size (three passes: new tick labels change the
 /// plot's size), so that a grab right after a new chart (the --screenshot mode) shows it laid out.
 void settle(PlotView* view);

@@ -350,6 +350,7 @@ std::unique_ptr<PlotChart> AccuracyView::buildChart() const {
         legend.push_back({QStringLiteral("setting in use"), Qt::black, LegendItem::Marker});
     }
     c->setLegendItems(legend);
+    detail::fitTitles(*c);
     return chart;
 }
 QString AccuracyView::csvText() const {

@@ -157,14 +157,16 @@ void MeshView::arrange() {
 
 std::unique_ptr<PlotChart> MeshView::buildChart(Panel panel) const {
     if (!m_static) return std::make_unique<PlotChart>(panel == Stiffness ? m_message : QString());
+    std::unique_ptr<PlotChart> chart;
     switch (panel) {
-        case Stiffness: return stiffnessChart();
-        case Arms: return armsChart();
-        case Deflection: return deflectionChart();
-        case Harmonics: return harmonicsChart();
+        case Stiffness: chart = stiffnessChart(); break;
+        case Arms: chart = armsChart(); break;
+        case Deflection: chart = deflectionChart(); break;
+        case Harmonics: chart = harmonicsChart(); break;
         case PanelCount: break;
     }
-    return nullptr;
+    if (chart) detail::fitTitles(*chart);
+    return chart;
 }
 
 void MeshView::paintExport(QPainter& painter, const QRectF& target) const {

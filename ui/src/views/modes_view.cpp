@@ -175,6 +175,7 @@ std::unique_ptr<PlotChart> ModesView::buildChart(int i) const {
         }
         detail::addBars(*chart, {positive, negative}, true, 0.6);
         detail::addCornerText(*chart, QStringLiteral("mesh energy %1 %").arg(100.0 * md.meshEnergyFraction[um], 0, 'f', 1));
+        detail::fitTitles(*chart);
         return chart;
     }
     // Energy fractions.
@@ -197,6 +198,7 @@ std::unique_ptr<PlotChart> ModesView::buildChart(int i) const {
     detail::addBars(*chart, {rotational, translational}, true, 0.6);
     chart->setLegendItems({{QStringLiteral("rotational"), kPositive, LegendItem::Box},
                            {QStringLiteral("translational"), kTranslational, LegendItem::Box}});
+    detail::fitTitles(*chart);
     return chart;
 }
 
