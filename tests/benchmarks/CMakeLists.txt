@@ -13,4 +13,8 @@ if(TARGET strutt_ui)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   add_executable(strutt_bench_response_sweep bench_response_sweep.cpp)
   target_link_libraries(strutt_bench_response_sweep PRIVATE strutt::ui Qt6::Test benchmark::benchmark strutt_warnings)
+  # Paint cost of the Mesh, Modes and Accuracy tabs (docs/PERFORMANCE.md, "Result views: paint cost").
+  add_executable(strutt_bench_views bench_views.cpp)
+  target_link_libraries(strutt_bench_views PRIVATE strutt::ui benchmark::benchmark strutt_warnings)
+  target_include_directories(strutt_bench_views PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 endif()

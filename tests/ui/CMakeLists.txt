@@ -7,6 +7,7 @@ add_executable(strutt_ui_tests
   test_main.cpp
   plots/test_plot_chart.cpp
   plots/test_plot_items.cpp
+  plots/test_line_plot.cpp
   stability/test_chart_render.cpp
   stability/test_chart_geometry.cpp
   stability/test_chart_view.cpp
@@ -19,6 +20,8 @@ add_executable(strutt_ui_tests
   views/test_views.cpp
   views/test_response_view.cpp
   views/test_sweep_view.cpp
+  views/test_mesh_modes_charts.cpp
+  views/test_accuracy_view.cpp
   window/test_result_views.cpp
   window/test_trust.cpp
   window/test_trust_small.cpp
