@@ -129,7 +129,7 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
     ticker->setInterval(1);
     QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
     auto* paints = new PaintTimer(&app);
-    window.chartView()->installEventFilter(paints);
+    window.chartView()->viewport()->installEventFilter(paints);  // a QChartView paints its viewport
     const QString preset = QString::fromStdString(window.scene().name);
     int phase = 0;
     int exitCode = 0;
@@ -157,9 +157,9 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
             for (int k = 0; k < 20; ++k)
                 QTimer::singleShot(60 * (k + 1), view, [view, k] {
                     const QPointF at = view->chartLayout().plot.center();
-                    QWheelEvent e(at, view->mapToGlobal(at), QPoint(), QPoint(0, k < 10 ? 120 : -120),
+                    QWheelEvent e(at, view->viewport()->mapToGlobal(at), QPoint(), QPoint(0, k < 10 ? 120 : -120),
                                   Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-                    QCoreApplication::sendEvent(view, &e);
+                    QCoreApplication::sendEvent(view->viewport(), &e);
                 });
             QTimer::singleShot(60 * 21 + 500, &app, [&] {
                 recorder->report("zoom (not in the exit code)");

@@ -11,7 +11,9 @@ add_library(strutt_ui
   src/editor/scene_editor_geometry.cpp
   src/jobs/qt_concurrent_executor.cpp
   src/plots/chart_ticks.cpp
+  src/plots/color_bar_item.cpp
   src/plots/decimate.cpp
+  src/plots/heat_map_item.cpp
   src/plots/plot_axis.cpp
   src/plots/plot_chart.cpp
   src/plots/plot_data.cpp
@@ -30,6 +32,7 @@ add_library(strutt_ui
   src/stability/chart_layout.cpp
   src/stability/stability_chart_renderer.cpp
   src/stability/stability_chart_view.cpp
+  src/stability/stability_plot.cpp
   src/stability/stability_tab.cpp
   src/stability/tongue_overlays.cpp
   src/views/accuracy_view.cpp

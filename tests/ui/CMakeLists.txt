@@ -10,6 +10,7 @@ add_executable(strutt_ui_tests
   stability/test_chart_geometry.cpp
   stability/test_chart_view.cpp
   stability/test_job_runner.cpp
+  stability/test_stability_plot.cpp
   window/test_main_window.cpp
   editor/test_scene_editor.cpp
   editor/test_scene_editor_geometry.cpp

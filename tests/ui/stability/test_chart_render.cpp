@@ -353,7 +353,9 @@ TEST(ChartRender, LineLayerBlitsTheDirectlyStrokedLines) {
     const ChartLayout layout = layoutFor(chart, o, device);
     auto layer = std::make_shared<const ChartLineLayer>(StabilityChartRenderer::buildLineLayer(layout, chart, o));
     ASSERT_FALSE(layer->image.isNull());
-    EXPECT_EQ(layer->image.size(), layout.plot.size().toSize());
+    // From the whole pixel at or before the plot's corner (Qt Charts' plot area is fractional).
+    EXPECT_EQ(layer->image.size(), QSize(static_cast<int>(std::ceil(layout.plot.right() - std::floor(layout.plot.left()))),
+                                         static_cast<int>(std::ceil(layout.plot.bottom() - std::floor(layout.plot.top())))));
     EXPECT_TRUE(StabilityChartRenderer::lineLayerFits(*layer, layout, chart, o, 1.0));
 
     const StabilityChartRenderer renderer;

@@ -1,5 +1,5 @@
-// StabilityChartView: mouse mapping with the renderer's layout, hover, zoom, pan, and the same
-// picture as the exported image.
+// StabilityChartView (a QChartView): mouse mapping with Qt Charts' mapping, hover, zoom, pan,
+// and the same picture as the exported image. Real mouse events on the viewport.
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -41,6 +41,8 @@ struct ViewFixture : ::testing::Test {
         view.resize(900, 600);
         view.setOptions(syntheticOptions());
         view.setChart(chart);
+        view.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
     }
     StabilityChart chart = syntheticChart();
     StabilityChartView view;
@@ -59,7 +61,7 @@ TEST_F(ViewFixture, ClickAtCellCentreMapsBackToThatCell) {
     for (const auto& [ix, iy] : cells) {
         const ChartLayout& layout = view.chartLayout();
         const std::size_t before = clicks.size();
-        click(view, mousePosition(layout.toPixel(chart.x.value(ix), chart.y.value(iy))));
+        click(*view.viewport(), mousePosition(layout.toPixel(chart.x.value(ix), chart.y.value(iy))));
         EXPECT_EQ(clicks.size(), before);  // not yet: it could be the first of a double click
         ASSERT_TRUE(QTest::qWaitFor([&] { return clicks.size() == before + 1; }, 2000));
         EXPECT_NEAR(clicks.back().x(), chart.x.value(ix), halfX) << ix;
@@ -71,7 +73,7 @@ TEST_F(ViewFixture, ClickAtCellCentreMapsBackToThatCell) {
     EXPECT_EQ(clicks.size(), cells.size());
     QApplication::setDoubleClickInterval(interval);
     // Outside the plot: no click.
-    click(view, QPointF(2, 2));
+    click(*view.viewport(), QPointF(2, 2));
     EXPECT_EQ(clicks.size(), cells.size());
 }
 
@@ -80,12 +82,12 @@ TEST_F(ViewFixture, HoverReportsTheCellUnderTheCursor) {
     QObject::connect(&view, &StabilityChartView::cellHovered,
                      [&hovers](double x, double y, const ChartCell& c) { hovers.push_back({QPointF(x, y), c}); });
     const ChartLayout& layout = view.chartLayout();
-    send(view, QEvent::MouseMove, mousePosition(layout.toPixel(chart.x.value(20), chart.y.value(25))),
+    send(*view.viewport(), QEvent::MouseMove, mousePosition(layout.toPixel(chart.x.value(20), chart.y.value(25))),
          Qt::NoButton, Qt::NoButton);
     ASSERT_EQ(hovers.size(), 1u);
     EXPECT_EQ(hovers[0].second.floquetExponent, chart.at(20, 25).floquetExponent);
     EXPECT_EQ(hovers[0].second.verdict, Verdict::Unstable);
-    send(view, QEvent::MouseMove, mousePosition(layout.toPixel(chart.x.value(38), chart.y.value(28))),
+    send(*view.viewport(), QEvent::MouseMove, mousePosition(layout.toPixel(chart.x.value(38), chart.y.value(28))),
          Qt::NoButton, Qt::NoButton);
     ASSERT_EQ(hovers.size(), 2u);
     EXPECT_FALSE(hovers[1].second.computed);
@@ -96,7 +98,7 @@ TEST_F(ViewFixture, WheelZoomKeepsThePointUnderTheCursor) {
     EXPECT_EQ(before, chartExtent(chart));
     const QPointF pos = mousePosition(view.chartLayout().plot.center() + QPointF(80, -40));
     const QPointF pivot = view.chartLayout().toAxis(pos);
-    wheel(view, pos, 240);  // two notches in
+    wheel(*view.viewport(), pos, 240);  // two notches in
     const ChartViewRange after = view.viewRange();
     EXPECT_NEAR(after.width(), before.width() * 0.85 * 0.85, 1e-9);
     EXPECT_NEAR(after.height(), before.height() * 0.85 * 0.85, 1e-9);
@@ -104,7 +106,7 @@ TEST_F(ViewFixture, WheelZoomKeepsThePointUnderTheCursor) {
     EXPECT_NEAR(again.x(), pivot.x(), 1e-9);
     EXPECT_NEAR(again.y(), pivot.y(), 1e-9);
     // Zooming out never shows more than the chart.
-    wheel(view, pos, -1200);
+    wheel(*view.viewport(), pos, -1200);
     EXPECT_EQ(view.viewRange(), chartExtent(chart));
 }
 
@@ -118,10 +120,10 @@ TEST_F(ViewFixture, DragPansWithoutClicking) {
     const QPointF to = from + QPointF(-100, 50);
     const double expectDx = 100 / layout.plot.width() * start.width();
     const double expectDy = 50 / layout.plot.height() * start.height();
-    send(view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-    send(view, QEvent::MouseMove, from + QPointF(-50, 25), Qt::NoButton, Qt::LeftButton);
-    send(view, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
-    send(view, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    send(*view.viewport(), QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+    send(*view.viewport(), QEvent::MouseMove, from + QPointF(-50, 25), Qt::NoButton, Qt::LeftButton);
+    send(*view.viewport(), QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+    send(*view.viewport(), QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
     const ChartViewRange r = view.viewRange();
     EXPECT_NEAR(r.xMin, start.xMin + expectDx, 1e-9);
     EXPECT_NEAR(r.yMin, start.yMin + expectDy, 1e-9);
@@ -137,6 +139,8 @@ TEST_F(ViewFixture, DragPansWithoutClicking) {
 }
 
 TEST_F(ViewFixture, PaintsTheSamePictureAsTheExport) {
+    // Once the boundaries' line layer is there (new content paints without them until then).
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !view.isPreparing(); }, 20000));
     const QImage shown = view.grab().toImage().convertToFormat(QImage::Format_RGB32);
     ChartRenderOptions o = syntheticOptions();
     o.size = QSize(900, 600);
@@ -156,7 +160,7 @@ TEST_F(ViewFixture, RepaintsReuseTheCellImageUntilTheChartChanges) {
     const int builds = view.renderer().cellImageBuilds();
     EXPECT_GE(builds, 1);
     (void)view.grab();
-    wheel(view, view.chartLayout().plot.center(), 120);
+    wheel(*view.viewport(), view.chartLayout().plot.center(), 120);
     (void)view.grab();
     EXPECT_EQ(view.renderer().cellImageBuilds(), builds);
 
@@ -204,7 +208,7 @@ TEST_F(ViewFixture, NewContentWaitsForItsLineLayerThenBlitsIt) {
     EXPECT_LE(worst, 2);
 
     ASSERT_TRUE(QTest::qWaitFor(layerFits, kTimeoutMs));
-    wheel(view, view.chartLayout().plot.center(), 120);
+    wheel(*view.viewport(), view.chartLayout().plot.center(), 120);
     EXPECT_FALSE(view.isPreparing());  // a zoom is not held back
     EXPECT_FALSE(layerFits());
     const int beforeZoomPaint = view.renderer().directLinePaints();

@@ -209,7 +209,7 @@ TEST_F(MainWindowFixture, ClickOnACellEmitsTheSceneAtThatPoint) {
     StabilityChartView* view = window.chartView();
     const StabilityChart& chart = view->chart();
     const QPoint pixel = view->chartLayout().toPixel(chart.x.value(30), chart.y.value(7)).toPoint();
-    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, pixel);
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, pixel);
     // Once the double-click interval has passed; at the point the hover read-out prints there
     // (issue #13: the click and the read-out use the same numbers).
     ASSERT_TRUE(activated.wait(kTimeoutMs));
@@ -232,7 +232,7 @@ TEST_F(MainWindowFixture, ClickOnACellEmitsTheSceneAtThatPoint) {
     ASSERT_TRUE(finished.wait(kTimeoutMs));
     const StabilityChart& second = view->chart();
     const QPoint p2 = view->chartLayout().toPixel(second.x.value(4), second.y.value(2)).toPoint();
-    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, p2);
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, p2);
     ASSERT_TRUE(activated.wait(kTimeoutMs));
     ASSERT_EQ(activated.count(), 1);
     const QPointF a2 = view->chartLayout().toAxis(QPointF(p2));

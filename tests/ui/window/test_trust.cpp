@@ -164,7 +164,7 @@ TEST_F(TrustFixture, ResponseSaysItRunsAtTheChartPointNotTheScenesValue) {
     views->responsePeriods()->setValue(10);
     StabilityChartView* view = window.chartView();
     const QPointF pixel = view->chartLayout().toPixel(11.4, 0.198);
-    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, pixel.toPoint());
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, pixel.toPoint());
     ASSERT_TRUE(QTest::qWaitFor([&] { return views->response()->run().has_value(); }, kTimeoutMs));
     const double epsilon = views->response()->run()->scene.mesh.epsilon;
     EXPECT_NE(epsilon, original.mesh.epsilon);
@@ -186,7 +186,7 @@ TEST_F(TrustFixture, HoverReadsWhatTheCliComputesAtThePrintedPointAndTheClickUse
     showAndWaitForChart();
     StabilityChartView* view = window.chartView();
     const QPoint pixel = view->chartLayout().toPixel(11.3933, 0.1981).toPoint();
-    QTest::mouseMove(view, pixel);
+    QTest::mouseMove(view->viewport(), pixel);
     const QString text = window.statusText();
     const QRegularExpression number(QStringLiteral("= ([-+0-9.e]+)"));
     auto it = number.globalMatch(text);
@@ -204,7 +204,7 @@ TEST_F(TrustFixture, HoverReadsWhatTheCliComputesAtThePrintedPointAndTheClickUse
     EXPECT_EQ(sigma, QString::number(cli.floquetExponent, 'g', std::max(digits, 1))) << text.toStdString();
 
     QSignalSpy activated(&window, &MainWindow::pointActivated);
-    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, pixel);
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, pixel);
     ASSERT_TRUE(QTest::qWaitFor([&] { return activated.count() == 1; }, 2000));
     EXPECT_EQ(activated.at(0).at(1).toDouble(), fm);
     EXPECT_EQ(activated.at(0).at(0).value<Scene>().mesh.epsilon, epsilon);
@@ -217,7 +217,7 @@ TEST_F(TrustFixture, ZoomShowsInTheRangeBoxesAndDoubleClickOrCtrl0ResetsIt) {
     StabilityChartView* view = window.chartView();
     const ChartViewRange full = view->viewRange();
     const QPointF centre = view->chartLayout().plot.center();
-    for (int k = 0; k < 3; ++k) wheel(view, centre, 120);
+    for (int k = 0; k < 3; ++k) wheel(view->viewport(), centre, 120);
     const ChartViewRange zoomed = view->viewRange();
     ASSERT_LT(zoomed.width(), full.width());
     ChartAxisPanel* panel = window.axisPanel();
@@ -226,9 +226,9 @@ TEST_F(TrustFixture, ZoomShowsInTheRangeBoxesAndDoubleClickOrCtrl0ResetsIt) {
     EXPECT_DOUBLE_EQ(panel->yMaxBox()->value(), zoomed.yMax);
 
     QSignalSpy activated(&window, &MainWindow::pointActivated);
-    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, centre.toPoint());
-    QTest::mouseDClick(view, Qt::LeftButton, Qt::NoModifier, centre.toPoint());
-    QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, centre.toPoint());
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, centre.toPoint());
+    QTest::mouseDClick(view->viewport(), Qt::LeftButton, Qt::NoModifier, centre.toPoint());
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, Qt::NoModifier, centre.toPoint());
     QTest::qWait(QApplication::doubleClickInterval() + 200);
     EXPECT_EQ(activated.count(), 0);
     EXPECT_EQ(window.tabs()->currentWidget(), window.stabilityTab());
@@ -236,7 +236,7 @@ TEST_F(TrustFixture, ZoomShowsInTheRangeBoxesAndDoubleClickOrCtrl0ResetsIt) {
     EXPECT_EQ(panel->xMinBox()->value(), view->chart().x.min);  // the chart's axes again
     EXPECT_EQ(panel->yMaxBox()->value(), view->chart().y.max);
 
-    for (int k = 0; k < 2; ++k) wheel(view, centre, 120);
+    for (int k = 0; k < 2; ++k) wheel(view->viewport(), centre, 120);
     ASSERT_LT(view->viewRange().width(), full.width());
     QTest::keySequence(view, QKeySequence(QStringLiteral("Ctrl+0")));
     EXPECT_EQ(view->viewRange(), full);

@@ -1,6 +1,6 @@
 #include "strutt/ui/stability/stability_chart_renderer.h"
 
-#include <QLinearGradient>
+#include <QGraphicsScene>
 #include <QPaintEngine>
 #include <QPainter>
 #include <QPainterPath>
@@ -8,6 +8,8 @@
 #include <cmath>
 #include <utility>
 #include <vector>
+
+#include "stability/stability_plot.h"
 
 namespace strutt::ui {
 namespace {
@@ -162,13 +164,8 @@ CellKind classify(const StabilityChart& chart, const ChartColorScale& scale, con
     return CellKind::Uncomputed;
 }
 
-/// Raster targets draw images; recording and vector engines get rectangles.
-bool rasterTarget(const QPainter& p) {
-    const QPaintEngine* e = p.paintEngine();
-    if (e == nullptr) return false;
-    return e->type() == QPaintEngine::Raster || e->type() == QPaintEngine::OpenGL ||
-           e->type() == QPaintEngine::OpenGL2;
-}
+/// The whole pixel at or before the plot's top-left corner: where a line layer starts.
+QPointF layerOrigin(const QRectF& plot) { return {std::floor(plot.left()), std::floor(plot.top())}; }
 
 /// Liang-Barsky: clips the segment a-b to r; false when nothing is left.
 bool clipSegment(QPointF& a, QPointF& b, const QRectF& r) {
@@ -312,90 +309,6 @@ bool sameOverlays(const QVector<ChartOverlayCurve>& a, const QVector<ChartOverla
     return true;
 }
 
-/// Where a line of integer width w near v covers whole pixel rows/columns (odd widths on a
-/// pixel centre, even ones on a pixel edge), so that it stays crisp.
-double crisp(double v, double w) {
-    return static_cast<long long>(w) % 2 == 1 ? std::floor(v) + 0.5 : std::round(v);
-}
-
-void paintText(QPainter& p, const ChartTextBox& box, const QFont& font) {
-    if (box.text.isEmpty()) return;
-    p.setFont(font);
-    if (!box.rotated) {
-        p.drawText(box.rect, Qt::AlignCenter, box.text);
-        return;
-    }
-    p.save();
-    p.translate(box.rect.center());
-    p.rotate(-90);
-    const QRectF r(-box.rect.height() / 2, -box.rect.width() / 2, box.rect.height(), box.rect.width());
-    p.drawText(r, Qt::AlignCenter, box.text);
-    p.restore();
-}
-
-void paintAxes(QPainter& p, const ChartLayout& layout) {
-    p.save();
-    p.setRenderHint(QPainter::Antialiasing, true);
-    const double w = std::max(1.0, std::round(layout.px));
-    p.setPen(QPen(Qt::black, w, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin));
-    p.setBrush(Qt::NoBrush);
-    p.drawRect(layout.plot.adjusted(-w / 2, -w / 2, w / 2, w / 2));
-    const double len = layout.tickLength;
-    for (const ChartTick& t : layout.xTicks) {
-        const double x = crisp(t.position, w);
-        p.drawLine(QPointF(x, layout.plot.bottom() + w), QPointF(x, layout.plot.bottom() + w + len));
-    }
-    for (const ChartTick& t : layout.yTicks) {
-        const double y = crisp(t.position, w);
-        p.drawLine(QPointF(layout.plot.left() - w, y), QPointF(layout.plot.left() - w - len, y));
-    }
-    p.setPen(Qt::black);
-    p.setFont(layout.tickFont);
-    for (const auto* ticks : {&layout.xTicks, &layout.yTicks})
-        for (const ChartTick& t : *ticks) p.drawText(t.labelRect, Qt::AlignCenter, t.label);
-    p.restore();
-}
-
-void paintColorBar(QPainter& p, const ChartLayout& layout) {
-    p.save();
-    const QRectF& bar = layout.colorBar;
-    const ChartColorScale& s = layout.colorScale;
-    const double t0 = s.transform(s.lowest()), t1 = s.transform(s.highest());
-    QLinearGradient g(QPointF(0, bar.bottom()), QPointF(0, bar.top()));
-    g.setColorAt(0.0, s.colorAtTransformed(t0));
-    g.setColorAt(1.0, s.colorAtTransformed(t1));
-    for (const auto& [u, c] : ChartColorScale::palette()) {
-        const double f = (s.paletteToTransformed(u) - t0) / (t1 - t0);
-        if (f > 0.0 && f < 1.0) g.setColorAt(f, c);
-    }
-    p.fillRect(bar, g);
-    p.setRenderHint(QPainter::Antialiasing, true);
-    const double w = std::max(1.0, std::round(layout.px));
-    p.setPen(QPen(Qt::black, w, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin));
-    p.setBrush(Qt::NoBrush);
-    p.drawRect(bar.adjusted(-w / 2, -w / 2, w / 2, w / 2));
-    const double x = bar.right() + w;
-    for (double y : layout.barMinorTicks)
-        p.drawLine(QPointF(x, crisp(y, w)), QPointF(x + 0.5 * layout.tickLength, crisp(y, w)));
-    for (const ChartTick& t : layout.barTicks)
-        p.drawLine(QPointF(x, crisp(t.position, w)), QPointF(x + layout.tickLength, crisp(t.position, w)));
-    p.setFont(layout.tickFont);
-    for (const ChartTick& t : layout.barTicks) p.drawText(t.labelRect, Qt::AlignLeft | Qt::AlignVCenter, t.label);
-    p.restore();
-}
-
-void paintOverlayLabels(QPainter& p, const ChartLayout& layout) {
-    p.save();
-    p.setFont(layout.tickFont);
-    for (const ChartTextBox& b : layout.overlayLabels) {
-        if (b.rect.isEmpty()) continue;
-        p.fillRect(b.rect, QColor(255, 255, 255, 215));
-        p.setPen(kOverlayColor);
-        p.drawText(b.rect, Qt::AlignCenter, b.text);
-    }
-    p.restore();
-}
-
 }  // namespace
 
 void StabilityChartRenderer::invalidateCache() const {
@@ -456,9 +369,9 @@ void StabilityChartRenderer::adoptCellImage(const StabilityChart& chart,
     m_cellsData = chart.cells.data();
 }
 
-const ChartCellImage& StabilityChartRenderer::cellCache(const ChartLayout& layout, const StabilityChart& chart,
-                                                        const ChartRenderOptions& o) const {
-    const ChartColorScale& s = layout.colorScale;
+const ChartCellImage& StabilityChartRenderer::cellImageFor(const StabilityChart& chart,
+                                                           const ChartRenderOptions& o) const {
+    const ChartColorScale s = ChartColorScale::forChart(chart, o.quantity);
     const ChartCellImage* c = m_cells.get();
     if (c != nullptr && m_cellsData == chart.cells.data() && c->cellCount == chart.cells.size() &&
         c->nx == chart.x.count && c->ny == chart.y.count && c->flipX == (axisSpacing(chart.x) < 0.0) &&
@@ -483,14 +396,17 @@ ChartLineLayer StabilityChartRenderer::buildLineLayer(const ChartLayout& layout,
     l.devicePixelRatio = devicePixelRatio > 0 ? devicePixelRatio : 1.0;
     l.drawBoundaries = options.drawBoundaries;
     l.overlays = options.overlays;
-    const QSize size(static_cast<int>(std::ceil(layout.plot.width() * l.devicePixelRatio)),
-                     static_cast<int>(std::ceil(layout.plot.height() * l.devicePixelRatio)));
-    if (size.isEmpty()) return l;
+    // The layer starts on the whole pixel at or before the plot's corner (Qt Charts' plot area
+    // lies on fractional pixels), so that a blit copies pixels 1:1.
+    const QPointF origin = layerOrigin(layout.plot);
+    const QSize size(static_cast<int>(std::ceil((layout.plot.right() - origin.x()) * l.devicePixelRatio)),
+                     static_cast<int>(std::ceil((layout.plot.bottom() - origin.y()) * l.devicePixelRatio)));
+    if (size.isEmpty() || layout.plot.isEmpty()) return l;
     l.image = QImage(size, QImage::Format_ARGB32_Premultiplied);
     l.image.setDevicePixelRatio(l.devicePixelRatio);
     l.image.fill(Qt::transparent);
     QPainter p(&l.image);
-    p.translate(-layout.plot.topLeft());  // the plot is pixel-aligned: an integer shift
+    p.translate(-origin);  // an integer shift
     paintCurves(p, layout, chart, options, true);
     return l;
 }
@@ -508,13 +424,16 @@ void StabilityChartRenderer::adoptLineLayer(std::shared_ptr<const ChartLineLayer
 }
 
 void StabilityChartRenderer::paintLines(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
-                                        const ChartRenderOptions& o) const {
+                                        const ChartRenderOptions& o, bool hold) const {
     const qreal dpr = p.device() != nullptr ? p.device()->devicePixelRatioF() : 1.0;
     const ChartLineLayer* l = m_lines.get();
-    if (l != nullptr && !l->image.isNull() && p.worldTransform().type() == QTransform::TxNone) {
+    const QTransform& t = p.worldTransform();
+    const bool integerShift = t.type() <= QTransform::TxTranslate && t.dx() == std::round(t.dx()) &&
+                              t.dy() == std::round(t.dy());
+    if (l != nullptr && !l->image.isNull() && integerShift) {
         if (lineLayerFits(*l, layout, chart, o, dpr)) {
             ++m_layerBlits;
-            p.drawImage(layout.plot.topLeft(), l->image);
+            p.drawImage(layerOrigin(layout.plot), l->image);
             return;
         }
         // The same lines for another range or plot (a zoom step, pan or resize): the layer
@@ -543,33 +462,26 @@ void StabilityChartRenderer::paintLines(QPainter& p, const ChartLayout& layout, 
             }
         }
     }
+    if (hold) return;  // new content: the layer is on its way (StabilityChartView)
     ++m_directLines;
     paintCurves(p, layout, chart, o, true);
 }
 
-void StabilityChartRenderer::paintCellsImage(QPainter& p, const ChartLayout& layout,
-                                             const StabilityChart& chart,
-                                             const ChartRenderOptions& o) const {
+void StabilityChartRenderer::paintHatching(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
+                                           const ChartRenderOptions& o) const {
+    // The cells themselves are the HeatMapItem's image (plots/heat_map_item.h); here the runs of
+    // preview, uncomputed and failed cells get their hatching over it.
     const int nx = chart.x.count, ny = chart.y.count;
     if (nx <= 0 || ny <= 0) return;
     const std::vector<double> ex = cellEdges(chart.x, &ChartLayout::toPixelX, layout);
     const std::vector<double> ey = cellEdges(chart.y, &ChartLayout::toPixelY, layout);
-    const auto unx = static_cast<std::size_t>(nx), uny = static_cast<std::size_t>(ny);
-    const ChartCellImage& cache = cellCache(layout, chart, o);
+    // The image set on the heat map for this chart (no colour scale computed per paint).
+    const ChartCellImage* c = m_cells.get();
+    const ChartCellImage& cache = c != nullptr && m_cellsData == chart.cells.data() && c->nx == nx && c->ny == ny
+                                      ? *c
+                                      : cellImageFor(chart, o);
     p.save();
     p.setClipRect(layout.plot);
-    p.setRenderHint(QPainter::Antialiasing, false);
-    p.setRenderHint(QPainter::SmoothPixmapTransform, false);  // one crisp block per cell
-    const QRectF full(QPointF(std::min(ex[0], ex[unx]), std::min(ey[0], ey[uny])),
-                      QPointF(std::max(ex[0], ex[unx]), std::max(ey[0], ey[uny])));
-    const QRectF visible = full.intersected(layout.plot);
-    if (!cache.image.isNull() && full.width() > 0 && full.height() > 0 && !visible.isEmpty()) {
-        // Only the visible part of the image: a deep zoom never scales to huge coordinates.
-        const double sx = nx / full.width(), sy = ny / full.height();
-        const QRectF source((visible.left() - full.left()) * sx, (visible.top() - full.top()) * sy,
-                            visible.width() * sx, visible.height() * sy);
-        p.drawImage(visible, cache.image, source);
-    }
     p.setRenderHint(QPainter::Antialiasing, true);
     for (const ChartCellImage::GreyRun& run : cache.grey) {
         const auto iy = static_cast<std::size_t>(run.iy);
@@ -595,36 +507,37 @@ ChartLayout StabilityChartRenderer::layout(const QRectF& target, const Stability
     return ChartLayout::compute(target, chart, options, device);
 }
 
-void StabilityChartRenderer::paint(QPainter& painter, const QRectF& target,
-                                   const StabilityChart& chart,
+void StabilityChartRenderer::paint(QPainter& painter, const QRectF& target, const StabilityChart& chart,
                                    const ChartRenderOptions& options) const {
-    paint(painter, layout(target, chart, options, painter.device()), chart, options);
+    if (target.isEmpty()) return;
+    // One chart for every target (QT-CHARTS §3): laid out at the logical size (96-dpi scene
+    // pixels), the painter scaled by dpi / 96, so text and lines keep their size at any DPI.
+    const double px = (options.dpi > 0 && std::isfinite(options.dpi) ? options.dpi : 96.0) / 96.0;
+    const QSizeF logical = target.size() / px;
+    QGraphicsScene scene;  // before the plot: the plot leaves the scene when destroyed
+    StabilityPlot plot(this);
+    plot.setContent(&chart, options);
+    scene.addItem(&plot);
+    plot.setPos(0, 0);
+    plot.resize(logical);
+    plot.settle();
+    scene.setSceneRect(QRectF(QPointF(0, 0), logical));
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setRenderHint(QPainter::TextAntialiasing, true);
+    scene.render(&painter, target, QRectF(QPointF(0, 0), logical), Qt::IgnoreAspectRatio);
+    painter.restore();
 }
 
-void StabilityChartRenderer::paint(QPainter& painter, const ChartLayout& chartLayout,
-                                   const StabilityChart& chart,
-                                   const ChartRenderOptions& options) const {
-    painter.save();
-    painter.setRenderHint(QPainter::TextAntialiasing, true);
-    painter.fillRect(chartLayout.target, Qt::white);
-    const bool raster = rasterTarget(painter);
-    if (raster)
-        paintCellsImage(painter, chartLayout, chart, options);
-    else
-        paintCellsVector(painter, chartLayout, chart, options);
-    if (raster)
-        paintLines(painter, chartLayout, chart, options);
-    else
-        paintCurves(painter, chartLayout, chart, options, false);
-    paintAxes(painter, chartLayout);
-    paintColorBar(painter, chartLayout);
-    paintOverlayLabels(painter, chartLayout);
-    painter.setPen(Qt::black);
-    paintText(painter, chartLayout.title, chartLayout.titleFont);
-    paintText(painter, chartLayout.xLabel, chartLayout.labelFont);
-    paintText(painter, chartLayout.yLabel, chartLayout.labelFont);
-    paintText(painter, chartLayout.barLabel, chartLayout.labelFont);
-    painter.restore();
+void StabilityChartRenderer::paintPlot(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
+                                       const ChartRenderOptions& options, bool raster, bool holdLines) const {
+    if (raster) {
+        paintHatching(p, layout, chart, options);
+        paintLines(p, layout, chart, options, holdLines);
+    } else {
+        paintCellsVector(p, layout, chart, options);
+        paintCurves(p, layout, chart, options, false);
+    }
 }
 
 }  // namespace strutt::ui

@@ -1,16 +1,21 @@
 #include "strutt/ui/stability/stability_chart_view.h"
 
 #include <QApplication>
+#include <QGraphicsScene>
 #include <QFutureWatcher>
 #include <QContextMenuEvent>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QScrollBar>
 #include <QWheelEvent>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 #include <utility>
+
+#include "plots/heat_map_item.h"
+#include "stability/stability_plot.h"
 
 namespace strutt::ui {
 namespace {
@@ -52,11 +57,19 @@ void clampInterval(double& lo, double& hi, double min, double max, double minWid
 }  // namespace
 
 StabilityChartView::StabilityChartView(QWidget* parent)
-    : QWidget(parent), m_chart(std::make_shared<const StabilityChart>()) {
+    : QChartView(parent), m_chart(std::make_shared<const StabilityChart>()) {
+    m_plot = new StabilityPlot(&m_renderer);
+    QChartView::setChart(m_plot);  // the scene owns it
+    setRubberBand(QChartView::NoRubberBand);
+    setRenderHint(QPainter::Antialiasing, true);
+    setFrameShape(QFrame::NoFrame);
+    setAlignment(Qt::AlignLeft | Qt::AlignTop);  // scene (0, 0) at the viewport's corner at any size
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     setMouseTracking(true);
-    setAttribute(Qt::WA_OpaquePaintEvent);
+    viewport()->setMouseTracking(true);
     setFocusPolicy(Qt::WheelFocus);
-    setCursor(Qt::CrossCursor);
+    viewport()->setCursor(Qt::CrossCursor);
     m_pool.setMaxThreadCount(1);
     m_prepareTimer.setSingleShot(true);
     m_prepareTimer.setInterval(0);
@@ -66,6 +79,7 @@ StabilityChartView::StabilityChartView(QWidget* parent)
     connect(&m_holdTimer, &QTimer::timeout, this, &StabilityChartView::release);
     m_clickTimer.setSingleShot(true);
     connect(&m_clickTimer, &QTimer::timeout, this, [this] { emit pointClicked(m_clickAt.x(), m_clickAt.y()); });
+    m_plot->setContent(m_chart.get(), m_options);
 }
 
 StabilityChartView::~StabilityChartView() { m_pool.waitForDone(); }
@@ -78,12 +92,12 @@ void StabilityChartView::setChart(std::shared_ptr<const strutt::StabilityChart> 
                                   std::shared_ptr<const ChartCellImage> cellImage) {
     if (!chart) chart = std::make_shared<const StabilityChart>();
     const bool keepRange = sameAxes(*chart, *m_chart);
-    m_chart = std::move(chart);
+    const std::shared_ptr<const StabilityChart> old = std::exchange(m_chart, std::move(chart));
     m_renderer.invalidateCache();  // a new chart may reuse the old one's cell storage
     if (cellImage) m_renderer.adoptCellImage(*m_chart, std::move(cellImage));
     if (!keepRange) m_options.viewRange = {};
     m_options.viewRange = clamped(m_options.viewRange);
-    contentChanged();
+    contentChanged();  // the old chart stays alive until the plot shows the new one
 }
 
 void StabilityChartView::setOptions(const ChartRenderOptions& options) {
@@ -99,9 +113,18 @@ ChartViewRange StabilityChartView::viewRange() const { return clamped(m_options.
 void StabilityChartView::resetView() { applyViewRange(chartExtent(*m_chart)); }
 
 const ChartLayout& StabilityChartView::chartLayout() const {
-    if (!m_layout) m_layout = m_renderer.layout(QRectF(rect()), *m_chart, m_options, this);
-    return *m_layout;
+    m_plot->settle();
+    m_layout = m_plot->snapshot(1.0, mapFromScene(m_plot->mapToScene(QPointF(0, 0))));
+    return m_layout;
 }
+
+QPointF StabilityChartView::chartPoint(QPointF viewportPos) const {
+    return m_plot->mapFromScene(viewportTransform().inverted().map(viewportPos));
+}
+
+QPointF StabilityChartView::valueAt(QPointF viewportPos) const { return m_plot->toValue(chartPoint(viewportPos)); }
+
+bool StabilityChartView::inPlot(QPointF viewportPos) const { return m_plot->plotArea().contains(chartPoint(viewportPos)); }
 
 QSize StabilityChartView::sizeHint() const { return {900, 600}; }
 QSize StabilityChartView::minimumSizeHint() const { return {320, 220}; }
@@ -119,21 +142,17 @@ ChartViewRange StabilityChartView::clamped(ChartViewRange range) const {
 void StabilityChartView::applyViewRange(const ChartViewRange& range) {
     if (range == m_options.viewRange) return;
     m_options.viewRange = range;
-    invalidateLayout();
+    m_plot->setViewRange(range);  // the axes' ranges: Qt Charts' zoom state
+    ++m_pictureGeneration;
     emit viewRangeChanged(range);
 }
 
-void StabilityChartView::invalidateLayout() {
-    m_layout.reset();
-    ++m_pictureGeneration;
-    update();
-}
-
 void StabilityChartView::contentChanged() {
-    m_layout.reset();
     ++m_pictureGeneration;
+    m_plot->setContent(m_chart.get(), m_options);
     if (!m_holding) m_holdTimer.start();
     m_holding = true;
+    m_plot->setHoldLines(true);
     m_prepareTimer.start();
 }
 
@@ -141,7 +160,7 @@ void StabilityChartView::release() {
     m_holdTimer.stop();
     if (!m_holding) return;
     m_holding = false;
-    update();
+    m_plot->setHoldLines(false);
 }
 
 void StabilityChartView::prepareLineLayer() {
@@ -149,8 +168,9 @@ void StabilityChartView::prepareLineLayer() {
         release();  // nothing to prepare for
         return;
     }
-    const ChartLayout& layout = chartLayout();
-    const qreal dpr = devicePixelRatioF();
+    m_plot->settle();
+    const ChartLayout layout = m_plot->sceneLayout();
+    const qreal dpr = viewport()->devicePixelRatioF();
     const auto& have = m_renderer.lineLayer();
     if (have && StabilityChartRenderer::lineLayerFits(*have, layout, *m_chart, m_options, dpr)) {
         release();
@@ -169,11 +189,12 @@ void StabilityChartView::prepareLineLayer() {
         const Result result = watcher->future().result();
         watcher->deleteLater();
         m_layerJob = false;
-        const bool fits = StabilityChartRenderer::lineLayerFits(*result.second, chartLayout(), *m_chart, m_options,
-                                                                devicePixelRatioF());
+        m_plot->settle();
+        const bool fits = StabilityChartRenderer::lineLayerFits(*result.second, m_plot->sceneLayout(), *m_chart,
+                                                                m_options, viewport()->devicePixelRatioF());
         if (fits) {
             m_renderer.adoptLineLayer(result.second);
-            if (m_approximate) update();  // the exact lines instead of the scaled ones
+            if (m_approximate || !m_holding) m_plot->heatMap()->update();  // the exact lines
             m_approximate = false;
             release();
         } else if (generation != m_pictureGeneration) {
@@ -185,10 +206,9 @@ void StabilityChartView::prepareLineLayer() {
     watcher->setFuture(QtConcurrent::run(&m_pool, std::move(job)));
 }
 
-void StabilityChartView::paintEvent(QPaintEvent*) {
-    QPainter painter(this);
+void StabilityChartView::paintEvent(QPaintEvent* event) {
     const int direct = m_renderer.directLinePaints(), approximate = m_renderer.approximateLinePaints();
-    m_renderer.paint(painter, chartLayout(), *m_chart, m_options);
+    QChartView::paintEvent(event);
     // A zoom, pan or resize stroked the lines or scaled the old layer: the exact layer in the
     // background (for the next repaints, or to replace the scaled lines at once).
     m_approximate = m_renderer.approximateLinePaints() != approximate;
@@ -196,14 +216,13 @@ void StabilityChartView::paintEvent(QPaintEvent*) {
 }
 
 void StabilityChartView::resizeEvent(QResizeEvent* event) {
-    QWidget::resizeEvent(event);
-    m_layout.reset();
+    QChartView::resizeEvent(event);
     ++m_pictureGeneration;
 }
 
 void StabilityChartView::mousePressEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton) {
-        QWidget::mousePressEvent(event);
+        QChartView::mousePressEvent(event);
         return;
     }
     m_pressed = true;
@@ -218,39 +237,37 @@ void StabilityChartView::mouseMoveEvent(QMouseEvent* event) {
     if (m_pressed && (event->buttons() & Qt::LeftButton)) {
         if (!m_panning && (pos - m_pressPosition).manhattanLength() >= QApplication::startDragDistance()) {
             m_panning = true;
-            setCursor(Qt::ClosedHandCursor);
+            viewport()->setCursor(Qt::ClosedHandCursor);
         }
         if (m_panning) {
-            const ChartLayout& layout = chartLayout();
+            const QRectF plot = m_plot->plotArea();
             const QPointF d = pos - m_pressPosition;
-            const double dx = -d.x() / layout.plot.width() * m_pressRange.width();
-            const double dy = d.y() / layout.plot.height() * m_pressRange.height();
+            const double dx = -d.x() / plot.width() * m_pressRange.width();
+            const double dy = d.y() / plot.height() * m_pressRange.height();
             setViewRange({m_pressRange.xMin + dx, m_pressRange.xMax + dx, m_pressRange.yMin + dy,
                           m_pressRange.yMax + dy});
         }
         event->accept();
         return;
     }
-    const ChartLayout& layout = chartLayout();
-    if (!layout.plot.contains(pos)) return;
-    const QPointF a = layout.toAxis(pos);
+    if (!inPlot(pos)) return;
+    const QPointF a = valueAt(pos);
     if (const auto cell = cellIndexAt(*m_chart, a.x(), a.y()))
         emit cellHovered(a.x(), a.y(), m_chart->at(cell->x(), cell->y()));
 }
 
 void StabilityChartView::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !m_pressed) {
-        QWidget::mouseReleaseEvent(event);
+        QChartView::mouseReleaseEvent(event);
         return;
     }
     const bool wasPanning = m_panning;
     m_pressed = m_panning = false;
-    setCursor(Qt::CrossCursor);
+    viewport()->setCursor(Qt::CrossCursor);
     event->accept();
     if (wasPanning) return;
-    const ChartLayout& layout = chartLayout();
-    if (!layout.plot.contains(event->position())) return;
-    m_clickAt = layout.toAxis(event->position());
+    if (!inPlot(event->position())) return;
+    m_clickAt = valueAt(event->position());
     m_clickTimer.start(QApplication::doubleClickInterval());
 }
 
@@ -261,7 +278,7 @@ void StabilityChartView::mouseDoubleClickEvent(QMouseEvent* event) {
         event->accept();
         return;
     }
-    QWidget::mouseDoubleClickEvent(event);
+    QChartView::mouseDoubleClickEvent(event);
 }
 
 void StabilityChartView::contextMenuEvent(QContextMenuEvent* event) {
@@ -269,6 +286,8 @@ void StabilityChartView::contextMenuEvent(QContextMenuEvent* event) {
     QAction* reset = menu.addAction(tr("Reset zoom"), this, &StabilityChartView::resetView);
     reset->setShortcut(QKeySequence(tr("Ctrl+0")));
     reset->setEnabled(viewRange() != chartExtent(*m_chart));
+    menu.addAction(tr("Copy image"), this, &StabilityChartView::copyImageRequested);
+    menu.addAction(tr("Export…"), this, &StabilityChartView::exportRequested);
     menu.exec(event->globalPos());
 }
 
@@ -279,9 +298,8 @@ void StabilityChartView::wheelEvent(QWheelEvent* event) {
         event->ignore();
         return;
     }
-    const ChartLayout& layout = chartLayout();
-    const QPointF pos = layout.plot.contains(event->position()) ? event->position() : layout.plot.center();
-    const QPointF pivot = layout.toAxis(pos);
+    const QPointF at = chartPoint(event->position());
+    const QPointF pivot = m_plot->toValue(m_plot->plotArea().contains(at) ? at : m_plot->plotArea().center());
     const double f = std::pow(kZoomPerNotch, notches / 120.0);
     const bool zoomX = !(event->modifiers() & Qt::ShiftModifier);
     const bool zoomY = !(event->modifiers() & Qt::ControlModifier);

@@ -107,6 +107,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_runner, &ChartJobRunner::progress, this, &MainWindow::onProgress);
     connect(m_stability, &StabilityTab::cellHovered, this, &MainWindow::onCellHovered);
     connect(m_stability, &StabilityTab::pointClicked, this, &MainWindow::onPointClicked);
+    // The chart's context menu: Copy image and Export… of the Stability tab (the tab shown).
+    connect(chartView(), &StabilityChartView::copyImageRequested, this, [this] { copyImage(); });
+    connect(chartView(), &StabilityChartView::exportRequested, this, &MainWindow::exportDialog);
     connect(m_undoStack, &QUndoStack::cleanChanged, this, [this] {
         updateTitle();
         updateAutosave();

@@ -1,7 +1,9 @@
 #pragma once
-// Where everything of a stability chart picture goes, in device pixels, and the mapping between
-// pixels and axis coordinates. The renderer paints from a ChartLayout and the view maps mouse
-// positions with the same one, so picture and interaction agree.
+// Where everything of a stability chart picture went, in device pixels: a read-out of the laid-out
+// Qt chart (StabilityPlot, issue #14): its plot area and axis ranges (Qt Charts' linear mapping),
+// the tick labels Qt Charts drew for TickAxis's ticks, the colour bar item, the titles and the
+// overlay labels. For tests, masks and the heat-map item's paint; the view maps mouse positions
+// with Qt Charts itself (QChart::mapToValue).
 
 #include <QFont>
 #include <QPoint>
@@ -55,7 +57,9 @@ struct ChartLayout {
     /// One per overlay, in order; an empty rect when the curve is not visible.
     std::vector<ChartTextBox> overlayLabels;
 
-    /// device: the paint device whose font metrics to use (null: the default screen metrics).
+    /// The layout of the StabilityPlot laid out at target.size() / (options.dpi / 96) scene pixels,
+    /// scaled to the target (what StabilityChartRenderer::paint draws there). device is unused
+    /// (fonts have pixel sizes).
     [[nodiscard]] static ChartLayout compute(const QRectF& target, const StabilityChart& chart,
                                              const ChartRenderOptions& options,
                                              const QPaintDevice* device = nullptr);

@@ -61,11 +61,11 @@ struct ChartLineLayer {
 
 /// Draws a heat map of sigma (or ln r) on a diverging log-like colour scale, uncomputed cells
 /// light grey hatched, failed cells grey cross-hatched, instability boundaries in black,
-/// overlay curves dashed with their labels, axes with 1-2-5 ticks, a colour bar with ticks in
-/// real units and a title.
+/// overlay curves dashed with their labels; the axes (1-2-5 ticks), title and mapping are Qt
+/// Charts' (StabilityPlot), the colour bar with ticks in real units a plots/ColorBarItem.
 ///
 /// Raster targets (widgets, QImage): the heat map is an image of x.count x y.count pixels (one
-/// per cell) drawn scaled without smoothing, so cells stay crisp at any zoom. The image is
+/// per cell) drawn scaled without smoothing by plots/HeatMapItem, so cells stay crisp at any zoom. The image is
 /// cached in the renderer and rebuilt only when the chart's cell storage (address and size),
 /// its axes' counts and directions, the colour scale, quantity or previewFill change, or after
 /// invalidateCache(); a pan or zoom only re-blits. An image built elsewhere (the chart job's
@@ -81,11 +81,21 @@ public:
                                      const ChartRenderOptions& options,
                                      const QPaintDevice* device = nullptr) const;
 
+    /// Paints the chart (a StabilityPlot, stability/stability_plot.h: Qt Charts axes and title,
+    /// the heat-map item, the colour bar) into target, laid out at target / (options.dpi / 96).
     void paint(QPainter& painter, const QRectF& target, const StabilityChart& chart,
                const ChartRenderOptions& options) const;
-    /// Paint with a layout computed before (by layout() for the same chart and options).
-    void paint(QPainter& painter, const ChartLayout& chartLayout, const StabilityChart& chart,
-               const ChartRenderOptions& options) const;
+
+    /// The cached cell image for chart and options (built now when the chart's cell storage,
+    /// counts, colour scale, quantity or previewFill changed, or after invalidateCache()).
+    [[nodiscard]] const ChartCellImage& cellImageFor(const StabilityChart& chart, const ChartRenderOptions& options) const;
+    /// What the heat-map item draws besides the image, in the painter's coordinates (layout in
+    /// scene pixels, px 1): on raster targets the hatching of preview / uncomputed / failed runs
+    /// and the boundaries and overlays (the adopted line layer when it fits, else scaled or
+    /// stroked; holdLines: left out rather than stroked); on vector targets every cell as a
+    /// shape (paintCellsVector) and the stroked lines.
+    void paintPlot(QPainter& painter, const ChartLayout& layout, const StabilityChart& chart,
+                   const ChartRenderOptions& options, bool raster, bool holdLines) const;
 
     /// The heat-map image paint() draws for the chart with this quantity and previewFill (the
     /// colour scale is ChartColorScale::forChart). Any thread.
@@ -126,12 +136,10 @@ public:
     [[nodiscard]] int approximateLinePaints() const { return m_approximateLines; }
 
 private:
-    const ChartCellImage& cellCache(const ChartLayout& layout, const StabilityChart& chart,
-                                    const ChartRenderOptions& options) const;
-    void paintCellsImage(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
-                         const ChartRenderOptions& options) const;
+    void paintHatching(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
+                       const ChartRenderOptions& options) const;
     void paintLines(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
-                    const ChartRenderOptions& options) const;
+                    const ChartRenderOptions& options, bool hold) const;
 
     mutable std::shared_ptr<const ChartCellImage> m_cells;
     mutable const void* m_cellsData = nullptr;  ///< the cell storage m_cells was made for

@@ -1,11 +1,11 @@
 #pragma once
-// Interactive stability chart: hover read-out, click, wheel zoom and drag pan.
+// Interactive stability chart on Qt Charts: hover read-out, click, wheel zoom and drag pan.
 
+#include <QChartView>
 #include <QMetaType>
 #include <QPointF>
 #include <QThreadPool>
 #include <QTimer>
-#include <QWidget>
 #include <memory>
 #include <optional>
 
@@ -16,18 +16,24 @@
 
 namespace strutt::ui {
 
-/// Paints a StabilityChart with StabilityChartRenderer (the same picture as the PNG/SVG export)
-/// and maps mouse positions with the renderer's layout. Wheel zooms about the cursor (Ctrl: x
-/// only, Shift: y only), left drag pans, double click (or Reset zoom in the context menu) shows the whole chart. The visible range
-/// never leaves the chart and never gets narrower than one cell.
+class StabilityPlot;
+
+/// A QChartView of a StabilityPlot (the same chart as the PNG/SVG export: Qt Charts axes, title,
+/// zoom state and value <-> pixel mapping; the cell image and colour bar as chart items). Mouse
+/// positions map to axis values with Qt Charts' mapping. Wheel zooms about the cursor (Ctrl: x
+/// only, Shift: y only), left drag pans, double click (or Reset zoom in the context menu, or the
+/// window's Ctrl+0) shows the whole chart; the context menu also offers Copy image and Export…
+/// (signals the window wires). The visible range never leaves the chart and never gets narrower
+/// than one cell. Mouse events arrive on viewport().
 ///
-/// Latency (issue #5): a new chart or new options are shown once their boundary and overlay
-/// line layer has been stroked on a background thread (StabilityChartRenderer::buildLineLayer,
-/// at most kHoldMs; meanwhile the previous picture stays), so that paint only blits images. A
-/// zoom, pan or resize repaints at once, with the old layer scaled (zoom steps up to 2x) or the
-/// lines stroked, and then prepares the exact layer in the background and repaints with it.
-/// GUI thread only.
-class StabilityChartView : public QWidget {
+/// Latency (issue #5): boundaries and overlays are stroked into a line layer on a background
+/// thread (StabilityChartRenderer::buildLineLayer) that the heat-map item blits. New content
+/// (a chart or options) is shown at once, its boundaries once their layer is ready (at most
+/// kHoldMs; meanwhile a fitting old layer is drawn scaled, else the lines are left out, never
+/// stroked on the GUI thread). A zoom, pan or resize repaints at once, with the old layer scaled
+/// (zoom steps up to 2x) or the lines stroked, and then prepares the exact layer in the
+/// background and repaints with it. GUI thread only.
+class StabilityChartView : public QChartView {
     Q_OBJECT
 
 public:
@@ -47,6 +53,8 @@ public:
     [[nodiscard]] const std::shared_ptr<const strutt::StabilityChart>& sharedChart() const { return m_chart; }
     /// The renderer with its cached cell image (rebuilt when the chart or the colouring changes).
     [[nodiscard]] const StabilityChartRenderer& renderer() const { return m_renderer; }
+    /// The Qt chart shown.
+    [[nodiscard]] StabilityPlot* plot() const { return m_plot; }
 
     /// options.viewRange becomes the visible range (clamped); options.size is not used.
     void setOptions(const ChartRenderOptions& options);
@@ -54,17 +62,19 @@ public:
 
     /// Clamped to the chart; an invalid range shows the whole chart.
     void setViewRange(const ChartViewRange& range);
-    /// The visible range (always valid).
+    /// The visible range (always valid): the axes' ranges.
     [[nodiscard]] ChartViewRange viewRange() const;
     void resetView();
 
-    /// True while a new chart or new options wait for their line layer before being painted.
+    /// True while new content waits for its line layer.
     [[nodiscard]] bool isPreparing() const { return m_holding; }
-    /// The longest wait for the line layer before the picture is painted with stroked lines.
+    /// The longest wait for the line layer before the lines are stroked on the GUI thread.
     static constexpr int kHoldMs = 250;
 
-    /// The layout of the current picture in widget coordinates.
+    /// The layout of the current picture in viewport coordinates (read from the Qt chart).
     [[nodiscard]] const ChartLayout& chartLayout() const;
+    /// Axis value under a viewport position (Qt Charts' mapping).
+    [[nodiscard]] QPointF valueAt(QPointF viewportPos) const;
 
     [[nodiscard]] QSize sizeHint() const override;
     [[nodiscard]] QSize minimumSizeHint() const override;
@@ -76,6 +86,9 @@ signals:
     /// once the double-click interval has passed without a second click.
     void pointClicked(double x, double y);
     void viewRangeChanged(const strutt::ui::ChartViewRange& range);
+    /// Context menu: Copy image / Export… (the window copies or exports the Stability tab).
+    void copyImageRequested();
+    void exportRequested();
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -90,8 +103,10 @@ protected:
 private:
     [[nodiscard]] ChartViewRange clamped(ChartViewRange range) const;
     void applyViewRange(const ChartViewRange& range);
-    void invalidateLayout();
-    /// New chart or options: the repaint waits for the line layer (at most kHoldMs).
+    /// The chart point (Qt chart coordinates) under a viewport position.
+    [[nodiscard]] QPointF chartPoint(QPointF viewportPos) const;
+    [[nodiscard]] bool inPlot(QPointF viewportPos) const;
+    /// New chart or options to the Qt chart; the boundaries wait for the line layer.
     void contentChanged();
     /// Starts stroking the line layer of the current picture off the GUI thread (one job at a
     /// time; a stale result is dropped and the job restarted).
@@ -101,12 +116,13 @@ private:
     std::shared_ptr<const strutt::StabilityChart> m_chart;  ///< never null
     ChartRenderOptions m_options;
     StabilityChartRenderer m_renderer;
-    mutable std::optional<ChartLayout> m_layout;
+    StabilityPlot* m_plot = nullptr;  ///< owned by the view's scene
+    mutable ChartLayout m_layout;
     bool m_pressed = false;
     bool m_panning = false;
     QPointF m_pressPosition;
     ChartViewRange m_pressRange;
-    bool m_holding = false;   ///< the repaint of new content waits for its line layer
+    bool m_holding = false;   ///< new content waits for its line layer
     bool m_layerJob = false;  ///< a line-layer job is running
     bool m_approximate = false;  ///< the last paint drew the line layer scaled (view changed)
     quint64 m_pictureGeneration = 0;  ///< counts changes of chart, options, range and size
