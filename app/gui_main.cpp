@@ -279,8 +279,18 @@ int main(int argc, char** argv) {
             QObject::connect(views->sweep(), &strutt::ui::SweepView::finished, &app, shoot);
         else if (view == views->accuracy())
             QObject::connect(views->accuracy(), &strutt::ui::AccuracyView::finished, &app, shoot);
-        QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, views, view, shoot] {
-            if (view == nullptr) return shoot();
+        // The stability chart once its boundaries' line layer is ready (StabilityChartView).
+        const auto shootChart = [&window, shoot] {
+            auto* poll = new QTimer(&window);
+            QObject::connect(poll, &QTimer::timeout, &window, [&window, shoot, poll] {
+                if (window.chartView()->isPreparing()) return;
+                poll->stop();
+                shoot();
+            });
+            poll->start(10);
+        };
+        QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, views, view, shoot, shootChart] {
+            if (view == nullptr) return shootChart();
             window.tabs()->setCurrentWidget(views->tabOf(view));
             views->run(view);
             if (view == views->mesh() || view == views->modes()) shoot();  // synchronous

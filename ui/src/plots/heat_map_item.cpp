@@ -66,7 +66,9 @@ void HeatMapItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) 
     const PlotMapping m = mapping();
     if (m.plot.isEmpty()) return;
     p->save();
-    p->setClipRect(m.plot);
+    // Rounded out to whole pixels on raster targets: a fractional clip takes the antialiased
+    // (mask) path, several times slower for every blit and stroke under it.
+    p->setClipRect(isRasterPainter(*p) ? QRectF(m.plot.toAlignedRect()) : m.plot);
     p->setRenderHint(QPainter::Antialiasing, false);
     if (!isRasterPainter(*p) && m_vector) {
         m_vector(*p, m);

@@ -164,6 +164,11 @@ CellKind classify(const StabilityChart& chart, const ChartColorScale& scale, con
     return CellKind::Uncomputed;
 }
 
+/// The plot rounded out to whole pixels: a raster clip on fractional coordinates takes the
+/// antialiased (mask) path, which made every stroke and blit several times slower. The frame
+/// (z 3.5) covers the fraction of a pixel drawn beyond the plot.
+QRectF clipRect(const QRectF& plot) { return QRectF(plot.toAlignedRect()); }
+
 /// The whole pixel at or before the plot's top-left corner: where a line layer starts.
 QPointF layerOrigin(const QRectF& plot) { return {std::floor(plot.left()), std::floor(plot.top())}; }
 
@@ -278,7 +283,7 @@ constexpr double kRasterSimplifyTolerance = 0.2;
 void paintCurves(QPainter& p, const ChartLayout& layout, const StabilityChart& chart,
                  const ChartRenderOptions& o, bool raster) {
     p.save();
-    p.setClipRect(layout.plot);
+    p.setClipRect(raster ? clipRect(layout.plot) : layout.plot);
     p.setRenderHint(QPainter::Antialiasing, true);
     p.setBrush(Qt::NoBrush);
     if (o.drawBoundaries) {
@@ -481,7 +486,7 @@ void StabilityChartRenderer::paintHatching(QPainter& p, const ChartLayout& layou
                                       ? *c
                                       : cellImageFor(chart, o);
     p.save();
-    p.setClipRect(layout.plot);
+    p.setClipRect(clipRect(layout.plot));
     p.setRenderHint(QPainter::Antialiasing, true);
     for (const ChartCellImage::GreyRun& run : cache.grey) {
         const auto iy = static_cast<std::size_t>(run.iy);

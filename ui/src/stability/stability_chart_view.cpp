@@ -100,6 +100,20 @@ void StabilityChartView::setChart(std::shared_ptr<const strutt::StabilityChart> 
     contentChanged();  // the old chart stays alive until the plot shows the new one
 }
 
+void StabilityChartView::setChartAndOptions(std::shared_ptr<const strutt::StabilityChart> chart,
+                                            std::shared_ptr<const ChartCellImage> cellImage,
+                                            const ChartRenderOptions& options) {
+    if (!chart) chart = std::make_shared<const StabilityChart>();
+    const std::shared_ptr<const StabilityChart> old = std::exchange(m_chart, std::move(chart));
+    if (old != m_chart) {
+        m_renderer.invalidateCache();  // a new chart may reuse the old one's cell storage
+        if (cellImage) m_renderer.adoptCellImage(*m_chart, std::move(cellImage));
+    }
+    m_options = options;
+    m_options.viewRange = clamped(m_options.viewRange);
+    contentChanged();
+}
+
 void StabilityChartView::setOptions(const ChartRenderOptions& options) {
     m_options = options;
     m_options.viewRange = clamped(m_options.viewRange);
@@ -143,6 +157,7 @@ void StabilityChartView::applyViewRange(const ChartViewRange& range) {
     if (range == m_options.viewRange) return;
     m_options.viewRange = range;
     m_plot->setViewRange(range);  // the axes' ranges: Qt Charts' zoom state
+    m_plot->settle();             // new tick labels now, not at the next layout request
     ++m_pictureGeneration;
     emit viewRangeChanged(range);
 }
@@ -150,6 +165,7 @@ void StabilityChartView::applyViewRange(const ChartViewRange& range) {
 void StabilityChartView::contentChanged() {
     ++m_pictureGeneration;
     m_plot->setContent(m_chart.get(), m_options);
+    m_plot->settle();  // title and tick labels take their text when laid out
     if (!m_holding) m_holdTimer.start();
     m_holding = true;
     m_plot->setHoldLines(true);

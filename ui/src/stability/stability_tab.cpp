@@ -152,19 +152,19 @@ void StabilityTab::display() {
 
     const StabilityChart& old = m_view->chart();
     const ChartViewRange range = m_view->viewRange();
+    // Chart and options in one update of the view's Qt chart.
     if (!coarse && factor == 1.0) {
         const bool keepRange = sameAxes(old.x, model.x) && sameAxes(old.y, model.y);
-        if (m_view->sharedChart() != m_chart) m_view->setChart(m_chart, m_cellImage);
         if (keepRange) options.viewRange = range;
+        m_view->setChartAndOptions(m_chart, m_view->sharedChart() != m_chart ? m_cellImage : nullptr, options);
     } else {
         StabilityChart shown = coarse ? scaledX(std::move(coarse->first), factor) : scaledX(model, factor);
         const bool keepRange = sameAxes(old.x, shown.x) && sameAxes(old.y, shown.y);
-        // Scaling x keeps the cells (and their image); the coarse sub-grid has its own.
-        m_view->setChart(std::make_shared<const StabilityChart>(std::move(shown)),
-                         coarse ? nullptr : m_cellImage);
         if (keepRange) options.viewRange = range;
+        // Scaling x keeps the cells (and their image); the coarse sub-grid has its own.
+        m_view->setChartAndOptions(std::make_shared<const StabilityChart>(std::move(shown)),
+                                   coarse ? nullptr : m_cellImage, options);
     }
-    m_view->setOptions(options);
 }
 
 bool StabilityTab::hasExportableResult() const { return m_hasChart && !chart().cells.empty(); }

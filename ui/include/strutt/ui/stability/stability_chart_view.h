@@ -58,6 +58,10 @@ public:
 
     /// options.viewRange becomes the visible range (clamped); options.size is not used.
     void setOptions(const ChartRenderOptions& options);
+    /// setChart(chart, cellImage) and setOptions(options) with one update of the Qt chart (its
+    /// layout is most of the GUI-thread cost of new content).
+    void setChartAndOptions(std::shared_ptr<const strutt::StabilityChart> chart,
+                            std::shared_ptr<const ChartCellImage> cellImage, const ChartRenderOptions& options);
     [[nodiscard]] const ChartRenderOptions& options() const { return m_options; }
 
     /// Clamped to the chart; an invalid range shows the whole chart.
