@@ -130,7 +130,7 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
     ticker->setInterval(1);
     QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
     auto* paints = new PaintTimer(&app);
-    window.chartView()->installEventFilter(paints);
+    window.chartView()->viewport()->installEventFilter(paints);  // a QChartView paints its viewport
     const QString preset = QString::fromStdString(window.scene().name);
     int phase = 0;
     int exitCode = 0;
@@ -158,9 +158,9 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
             for (int k = 0; k < 20; ++k)
                 QTimer::singleShot(60 * (k + 1), view, [view, k] {
                     const QPointF at = view->chartLayout().plot.center();
-                    QWheelEvent e(at, view->mapToGlobal(at), QPoint(), QPoint(0, k < 10 ? 120 : -120),
+                    QWheelEvent e(at, view->viewport()->mapToGlobal(at), QPoint(), QPoint(0, k < 10 ? 120 : -120),
                                   Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
-                    QCoreApplication::sendEvent(view, &e);
+                    QCoreApplication::sendEvent(view->viewport(), &e);
                 });
             QTimer::singleShot(60 * 21 + 500, &app, [&] {
                 recorder->report("zoom (not in the exit code)");
@@ -283,8 +283,18 @@ int main(int argc, char** argv) {
             QObject::connect(views->accuracy(), &strutt::ui::AccuracyView::finished, &app, shoot);
         else if (view == views->study())
             QObject::connect(views->study(), &strutt::ui::StudyView::resultChanged, &app, shoot);
-        QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, views, view, shoot] {
-            if (view == nullptr) return shoot();
+        // The stability chart once its boundaries' line layer is ready (StabilityChartView).
+        const auto shootChart = [&window, shoot] {
+            auto* poll = new QTimer(&window);
+            QObject::connect(poll, &QTimer::timeout, &window, [&window, shoot, poll] {
+                if (window.chartView()->isPreparing()) return;
+                poll->stop();
+                shoot();
+            });
+            poll->start(10);
+        };
+        QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&window, views, view, shoot, shootChart] {
+            if (view == nullptr) return shootChart();
             if (view == views->study()) {  // the Study tab's default study of the scene
                 window.tabs()->setCurrentWidget(views->tabOf(view));
                 if (!views->study()->run()) QApplication::exit(1);
