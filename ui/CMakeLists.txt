@@ -28,7 +28,6 @@ add_library(strutt_ui
   src/plots/export_dialog.cpp
   src/plots/exportable_view.cpp
   src/plots/line_plot.cpp
-  src/plots/view_plot.cpp
   src/stability/chart_axis_panel.cpp
   src/stability/chart_color_scale.cpp
   src/stability/chart_defaults.cpp

@@ -37,8 +37,8 @@ std::vector<std::string> split(const std::string& text, char sep) {
 }
 
 // The golden files were written by the binary of commit 49fb5f6 (before --refine) with
-//   strutt-cli chart --preset liu-parker-sec5 --x fm:10:13:31 --y mesh.epsilon:0:0.3:11 \
-//       --csv chart_sec5_dense.csv --boundaries chart_sec5_dense_boundaries.csv
+//   strutt-cli chart --preset liu-parker-sec5 --x fm:10:13:31 --y mesh.epsilon:0:0.3:11
+//       --csv chart_sec5_dense.csv --boundaries chart_sec5_dense_boundaries.csv  (one line)
 // They change only if the cell evaluation itself changes (then regenerate with that command).
 const std::vector<std::string> kChart = {"chart", "--preset", "liu-parker-sec5", "--x", "fm:10:13:31", "--y",
                                          "mesh.epsilon:0:0.3:11"};

@@ -246,7 +246,9 @@ TEST(AdaptiveChart, EvaluatedCellsGrowAsTheBoundaryLength) {
             n, (n - 1) / 2 + 1, c.computedCells, c.cells.size(), changes,
             static_cast<double>(c.computedCells) / changes);
         EXPECT_LT(c.computedCells, 8 * changes);
-        if (n == 201) EXPECT_LT(c.computedCells, 0.4 * static_cast<double>(c.cells.size()));
+        if (n == 201) {
+            EXPECT_LT(c.computedCells, 0.4 * static_cast<double>(c.cells.size()));
+        }
     }
     const double p = slope(logN, logCount), q = slope(logN, logChanges);
     std::printf("evaluated cells ~ n^%.3f, verdict changes ~ n^%.3f\n", p, q);

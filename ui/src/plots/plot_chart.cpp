@@ -13,7 +13,8 @@
 
 namespace strutt::ui::detail {
 
-/// The boxed legend of view_plot.cpp's drawLegend, as an item over the plot (z 5).
+/// The boxed in-plot legend (Qt's own legend cannot sit inside the plot, QT-CHARTS §6), as an
+/// item over the plot (z 5.5), in the corner that hides the fewest drawn points.
 class PlotLegendItem : public QGraphicsItem {
 public:
     explicit PlotLegendItem(PlotChart* chart) : QGraphicsItem(chart), m_chart(chart) { setZValue(5.5); }
