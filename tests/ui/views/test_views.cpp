@@ -585,6 +585,40 @@ TEST(ViewWidgets, PaintTheirResultAt900x600) {
             dark += image.pixelColor(ring + d).lightness() < 90 ? 1 : 0;
         EXPECT_GE(dark, 3) << "ring about (" << ring.x() << ", " << ring.y() << ")";
     }
+    // Response: the transient's largest |u| sample (decimation keeps every column's extremes)
+    // and the spectrum's largest bin are drawn in the signal's colour where the mapping says.
+    {
+        const auto& run = *response.run();
+        const auto& samples = run.response.samples;
+        ASSERT_FALSE(samples.empty());
+        // The largest |u| outside the legend box (which is drawn over the curve).
+        const detail::PlotChart& tc = *response.timeView()->plotChart();
+        const QRectF legend = tc.legendRect().adjusted(-4, -4, 4, 4);
+        std::size_t peak = samples.size();
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+            if (legend.contains(tc.toPixel(samples[i].t, samples[i].x[0]))) continue;
+            if (peak == samples.size() || std::abs(samples[i].x[0]) > std::abs(samples[peak].x[0])) peak = i;
+        }
+        ASSERT_LT(peak, samples.size());
+        // Qt Charts strokes a series segment by segment with flat caps, so the pixel of a sharp
+        // extreme's vertex is only partly covered: the curve must reach it within one pixel.
+        const QPoint at = pixelOf(response, *response.timeView(), QPointF(samples[peak].t, samples[peak].x[0]));
+        int best = 1 << 20;
+        QColor c;
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+                const QColor q = images["response"].pixelColor(at + QPoint(dx, dy));
+                if (colourDistance(q, detail::seriesColor(0)) < best) best = colourDistance(q, detail::seriesColor(0)), c = q;
+            }
+        EXPECT_LT(colourDistance(c, detail::seriesColor(0)), colourDistance(c, Qt::white)) << "t " << samples[peak].t;
+        const QVector<double>& spectrum = run.spectra[0];
+        qsizetype bin = 1;
+        for (qsizetype j = 1; j < spectrum.size(); ++j)
+            if (spectrum[j] > spectrum[bin]) bin = j;
+        const QColor s = pixelAt(images["response"], response, *response.spectrumView(),
+                                 QPointF(bin * run.resolution, spectrum[bin]));
+        EXPECT_LT(colourDistance(s, detail::seriesColor(0)), colourDistance(s, Qt::white)) << "bin " << bin;
+    }
     for (QWidget* w : {static_cast<QWidget*>(&mesh), static_cast<QWidget*>(&modes), static_cast<QWidget*>(&accuracy)})
         w->hide();
 }
