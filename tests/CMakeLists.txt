@@ -45,6 +45,16 @@ add_executable(strutt_core_tests
 target_include_directories(strutt_core_tests PRIVATE core ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(strutt_core_tests PRIVATE strutt::core GTest::gtest_main quadmath
                       strutt_warnings)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # libquadmath's header sits in GCC's private include directory, which clang does not search
+  # (the asan preset builds with clang: it compiles the Eigen-heavy code 2-3x faster than GCC).
+  # Copy the header alone, so that clang's own intrinsics headers stay first.
+  execute_process(COMMAND gcc -print-file-name=include OUTPUT_VARIABLE strutt_gcc_include
+                  OUTPUT_STRIP_TRAILING_WHITESPACE)
+  file(COPY ${strutt_gcc_include}/quadmath.h ${strutt_gcc_include}/quadmath_weak.h
+       DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/quadmath)
+  target_include_directories(strutt_core_tests SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/quadmath)
+endif()
 target_compile_definitions(strutt_core_tests PRIVATE
   STRUTT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   STRUTT_PRESET_DIR="${PROJECT_SOURCE_DIR}/resources/presets")
