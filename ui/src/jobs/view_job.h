@@ -16,6 +16,8 @@
 #include <optional>
 #include <utility>
 
+#include "strutt/ui/jobs/qt_concurrent_executor.h"
+
 namespace strutt::ui::detail {
 
 template <class Result>
@@ -38,6 +40,7 @@ public:
         m_running = true;
         ++m_inFlight;
         QFuture<Outcome> future = QtConcurrent::run(QThreadPool::globalInstance(), [work = std::move(work)] {
+            lowerCurrentThreadToBackground();
             Outcome outcome;
             try {
                 outcome.result = work();

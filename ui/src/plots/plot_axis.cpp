@@ -3,6 +3,7 @@
 #include <QChart>
 #include <QFontMetricsF>
 #include <QSet>
+#include <QSignalBlocker>
 #include <cmath>
 
 #include "plots/plot_style.h"
@@ -26,9 +27,11 @@ void TickAxis::install(QChart& chart) {
 }
 
 void TickAxis::setData(const Extent& data) {
-    axisRange(data, m_spec, m_home0, m_home1);
+    setHome(data);
     resetRange();
 }
+
+void TickAxis::setHome(const Extent& data) { axisRange(data, m_spec, m_home0, m_home1); }
 
 void TickAxis::resetRange() {
     setRange(m_home0, m_home1);
@@ -64,20 +67,27 @@ void TickAxis::rebuild() {
     } else {
         tv = niceTicks(lo, hi, length, 2.5 * h, 0.6 * h, [h](const QString&) { return h; });
     }
-    for (const QString& label : categoriesLabels()) remove(label);
-    setStartValue(lo);
-    QSet<QString> seen;
     TickValues shown;
-    for (std::size_t i = 0; i < tv.values.size(); ++i) {
-        const double a = m_spec.log ? std::log10(tv.values[i]) : tv.values[i];
-        // Category labels must be unique and their end values increasing and inside the range.
-        if (a < lo - 1e-12 * std::abs(hi - lo) || a > hi + 1e-12 * std::abs(hi - lo) || seen.contains(tv.labels[i])) continue;
-        if (!shown.values.empty() && a <= (m_spec.log ? std::log10(shown.values.back()) : shown.values.back())) continue;
-        seen.insert(tv.labels[i]);
-        append(tv.labels[i], std::clamp(a, lo, hi));
-        shown.values.push_back(tv.values[i]);
-        shown.labels.push_back(tv.labels[i]);
+    {
+        // Every remove / append / setStartValue emits categoriesChanged, and Qt Charts answers each
+        // with a geometry update of the axis (its labels measured as rich text): the two axes of the
+        // stability chart took 13 ms of GUI thread for a new chart, 3-5 ms with one announcement.
+        const QSignalBlocker quiet(this);
+        for (const QString& label : categoriesLabels()) remove(label);
+        setStartValue(lo);
+        QSet<QString> seen;
+        for (std::size_t i = 0; i < tv.values.size(); ++i) {
+            const double a = m_spec.log ? std::log10(tv.values[i]) : tv.values[i];
+            // Category labels must be unique and their end values increasing and inside the range.
+            if (a < lo - 1e-12 * std::abs(hi - lo) || a > hi + 1e-12 * std::abs(hi - lo) || seen.contains(tv.labels[i])) continue;
+            if (!shown.values.empty() && a <= (m_spec.log ? std::log10(shown.values.back()) : shown.values.back())) continue;
+            seen.insert(tv.labels[i]);
+            append(tv.labels[i], std::clamp(a, lo, hi));
+            shown.values.push_back(tv.values[i]);
+            shown.labels.push_back(tv.labels[i]);
+        }
     }
+    emit categoriesChanged();
     // Appending never widens the range here (every value is inside it), but keep it exact.
     if (min() != lo || max() != hi) setRange(lo, hi);
     m_ticks = std::move(shown);

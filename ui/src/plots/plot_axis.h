@@ -23,6 +23,8 @@ public:
     void install(QChart& chart);
     /// The home range (what "Reset zoom" returns to) from the data extent, set now.
     void setData(const Extent& data);
+    /// The home range only; the range shown stays (the caller sets it next, e.g. a kept zoom).
+    void setHome(const Extent& data);
     void resetRange();
     [[nodiscard]] double homeMin() const { return m_home0; }
     [[nodiscard]] double homeMax() const { return m_home1; }

@@ -60,6 +60,7 @@ void ChartJobRunner::start(strutt::Scene scene, strutt::ChartSpec spec) {
     QFuture<Outcome> future = QtConcurrent::run(
         QThreadPool::globalInstance(),
         [scene = std::move(scene), spec = std::move(spec), control = std::move(control)] {
+            lowerCurrentThreadToBackground();
             Outcome outcome;
             try {
                 outcome.chart = std::make_shared<const StabilityChart>(computeStabilityChart(scene, spec, control));

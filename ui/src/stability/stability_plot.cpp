@@ -209,8 +209,13 @@ void StabilityPlot::setContent(const StabilityChart* chart, const ChartRenderOpt
     detail::Extent ex, ey;
     ex.add(e.xMin), ex.add(e.xMax), ey.add(e.yMin), ey.add(e.yMax);
     m_relayouting = true;
-    m_x->setData(ex);
-    m_y->setData(ey);
+    if (options.viewRange.isValid()) {  // a kept zoom (or the last chart's range): set once, below
+        m_x->setHome(ex);
+        m_y->setHome(ey);
+    } else {
+        m_x->setData(ex);
+        m_y->setData(ey);
+    }
     m_relayouting = false;
     if (m_renderer != nullptr && !m_chart->cells.empty()) {  // nothing to colour in an empty chart
         const ChartCellImage& cells = m_renderer->cellImageFor(*m_chart, options);

@@ -144,7 +144,9 @@ void StabilityTab::display() {
     ChartRenderOptions options = chartOptions(model, m_scene, m_preview);
     if (model.x.isFm() && m_axes->frequencyUnit() == FrequencyUnit::Rpm)
         options.xLabel = tr("pinion speed n1 = 60 f_m / N1 (rpm)");
-    if (m_stride > 1) options.previewFill = false;  // every cell of the sub-grid is computed
+    // Every cell of the sub-grid (or of a live preview's own grid) is computed: nothing to fill,
+    // and the image made on the worker (no preview fill) is used as it is.
+    if (m_stride > 1 || model.computedCells == static_cast<int>(model.cells.size())) options.previewFill = false;
     options.overlays = m_overlays;
     if (factor != 1.0)
         for (ChartOverlayCurve& curve : options.overlays)

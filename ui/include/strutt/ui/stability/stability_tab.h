@@ -39,6 +39,9 @@ public:
                    bool preview, std::shared_ptr<const ChartCellImage> cellImage = {});
     /// Curves drawn over the chart (multiple-scales tongue edges), x in core units (Hz when fm).
     void setOverlays(QVector<ChartOverlayCurve> overlays);
+    /// The overlays of the next chart shown (a run just started): the chart shown keeps its own
+    /// until then, and the GUI thread does not lay it out again for them.
+    void setOverlaysForNextChart(QVector<ChartOverlayCurve> overlays) { m_overlays = std::move(overlays); }
     [[nodiscard]] const QVector<ChartOverlayCurve>& overlays() const { return m_overlays; }
     /// The chart last shown, in core units.
     [[nodiscard]] const strutt::StabilityChart& chart() const;
