@@ -1,5 +1,6 @@
 // strutt: the desktop GUI. strutt [--preset NAME | FILE.json] [--screenshot OUT.png] [--size WxH]
-// Hidden: --measure-latency (event-loop gaps of the GUI thread while a 400 x 200 chart runs).
+// Hidden: --measure-latency (event-loop gaps of the GUI thread while a 400 x 200 chart runs),
+// --measure-drag (live previews while a slider is dragged over the 400 x 200 chart).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
@@ -7,6 +8,7 @@
 #include <QThreadPool>
 #include <QTabWidget>
 #include <QTimer>
+#include <QSlider>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +17,7 @@
 
 #include <memory>
 
+#include "strutt/ui/editor/scene_editor.h"
 #include "strutt/ui/views/accuracy_view.h"
 #include "strutt/ui/window/main_window.h"
 #include "strutt/ui/views/mesh_view.h"
@@ -24,6 +27,7 @@
 #include "strutt/ui/views/study_view.h"
 #include "strutt/ui/views/sweep_view.h"
 #include "strutt/ui/stability/stability_chart_view.h"
+#include "strutt/ui/stability/stability_tab.h"
 
 namespace {
 
@@ -179,6 +183,97 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
     return rc;
 }
 
+/// --measure-drag (issue #15 item 6): after the 400 x 200 chart of start-up, the friction slider
+/// is dragged for 2 s (a step of 2 of its 1000 positions every 16 ms, as a mouse at 60 Hz), then
+/// released. Reports the live previews (count, the intervals between them, their compute times),
+/// the event-loop gaps during the drag and the time from the release to the full chart. Exit
+/// code 1 when two previews are more than 33 ms apart (or none is shown).
+int measureDrag(QApplication& app, strutt::ui::MainWindow& window) {
+    auto* recorder = new GapRecorder;
+    auto* ticker = new QTimer(&app);
+    ticker->setTimerType(Qt::PreciseTimer);
+    ticker->setInterval(1);
+    QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
+    QSlider* slider = window.sceneEditor()->slider(QStringLiteral("friction.mu"));
+    if (slider == nullptr) {
+        std::fprintf(stderr, "strutt: --measure-drag needs a scene with a friction slider\n");
+        return 2;
+    }
+    std::vector<double> shownAt, computeMs, stepMs;  // stepMs: GUI time of each slider step
+    QElapsedTimer clock;
+    double releasedAt = 0.0, fullAt = 0.0;
+    int phase = 0, exitCode = 0;
+    std::vector<int> cells;
+    QObject::connect(&window, &strutt::ui::MainWindow::previewShown, &app, [&](double seconds) {
+        shownAt.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+        computeMs.push_back(seconds * 1e3);
+        cells.push_back(window.stabilityTab()->chart().computedCells);
+    });
+    constexpr int kSteps = 125, kStepMs = 16;
+    QObject::connect(&window, &strutt::ui::MainWindow::chartFinished, &app, [&] {
+        if (phase == 2) {
+            fullAt = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+            phase = 3;
+            const double dragEnd = releasedAt;
+            std::vector<double> intervals;
+            for (std::size_t i = 1; i < shownAt.size(); ++i) intervals.push_back(shownAt[i] - shownAt[i - 1]);
+            if (!shownAt.empty()) intervals.push_back(dragEnd - shownAt.back());  // last preview to release
+            std::vector<double> sorted = intervals, cost = computeMs;
+            std::sort(sorted.begin(), sorted.end());
+            std::sort(cost.begin(), cost.end());
+            const auto median = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v[v.size() / 2]; };
+            const double first = shownAt.empty() ? 0.0 : shownAt.front();
+            const double worst = std::max(first, sorted.empty() ? 0.0 : sorted.back());
+            std::printf("drag: %d slider steps in %.0f ms; %zu previews shown; first after %.1f ms; "
+                        "interval between previews (incl. the last one to the release): median %.1f ms, "
+                        "max %.1f ms; preview compute: median %.1f ms, max %.1f ms\n",
+                        kSteps, dragEnd, shownAt.size(), first, median(sorted),
+                        sorted.empty() ? 0.0 : sorted.back(), median(cost), cost.empty() ? 0.0 : cost.back());
+            std::vector<int> sortedCells = cells;
+            std::sort(sortedCells.begin(), sortedCells.end());
+            if (!sortedCells.empty())
+                std::printf("preview cells: first %d, median %d (min %d, max %d)\n", cells.front(),
+                            sortedCells[sortedCells.size() / 2], sortedCells.front(), sortedCells.back());
+            std::vector<double> steps = stepMs;
+            std::sort(steps.begin(), steps.end());
+            std::printf("slider step on the GUI thread (the edit and everything it updates at once): median %.1f ms, max %.1f ms\n",
+                        median(steps), steps.empty() ? 0.0 : steps.back());
+            recorder->report("drag (event loop)");
+            std::printf("release to full chart: %.0f ms\n", fullAt - releasedAt);
+            exitCode = shownAt.empty() || worst > 33.0 ? 1 : 0;
+            QTimer::singleShot(0, &app, [&] { QApplication::exit(exitCode); });
+            return;
+        }
+        if (phase != 0) return;
+        phase = 1;
+        QTimer::singleShot(500, &app, [&] {
+            recorder->start();
+            clock.start();
+            slider->setSliderDown(true);
+            const int start = slider->value() > 500 ? slider->value() - 2 * kSteps : slider->value();
+            for (int k = 1; k <= kSteps; ++k)
+                QTimer::singleShot(kStepMs * k, slider, [slider, start, k, &stepMs] {
+                    QElapsedTimer t;
+                    t.start();
+                    slider->setValue(start + 2 * k);
+                    stepMs.push_back(static_cast<double>(t.nsecsElapsed()) * 1e-6);
+                });
+            QTimer::singleShot(kStepMs * kSteps + 1, slider, [&, slider] {
+                releasedAt = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+                phase = 2;
+                slider->setSliderDown(false);
+            });
+        });
+    });
+    std::printf("chart %d x %d of %s, previews of at most %d cells; %d worker threads\n", 400, 200,
+                window.scene().name.c_str(), strutt::ui::MainWindow::kPreviewCells,
+                QThreadPool::globalInstance()->maxThreadCount());
+    ticker->start();
+    const int rc = QApplication::exec();
+    delete recorder;
+    return rc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -203,6 +298,10 @@ int main(int argc, char** argv) {
         QStringLiteral("measure-latency"),
         QStringLiteral("run a 400 x 200 chart and report the GUI event-loop gaps (exit 1 above 16 ms)"));
     latencyOption.setFlags(QCommandLineOption::HiddenFromHelp);
+    QCommandLineOption dragOption(
+        QStringLiteral("measure-drag"),
+        QStringLiteral("drag the friction slider over a 400 x 200 chart and report the live previews (exit 1 if 33 ms apart)"));
+    dragOption.setFlags(QCommandLineOption::HiddenFromHelp);
     const QCommandLineOption tabOption(
         QStringLiteral("tab"),
         QStringLiteral("with --screenshot: the tab to show (stability, response, sweep, mesh, modes, "
@@ -216,6 +315,7 @@ int main(int argc, char** argv) {
     parser.addOption(presetOption);
     parser.addOption(screenshotOption);
     parser.addOption(latencyOption);
+    parser.addOption(dragOption);
     parser.addPositionalArgument(QStringLiteral("FILE.json"), QStringLiteral("scene file"));
     parser.process(app);
 
@@ -227,8 +327,8 @@ int main(int argc, char** argv) {
 
     strutt::ui::MainWindow window;
     auto* views = new strutt::ui::ResultViews(&window);  // the result tabs; owned by the window
-    const bool batch = parser.isSet(screenshotOption) || parser.isSet(latencyOption);
-    if (parser.isSet(latencyOption)) window.setChartResolution({400, 200});
+    const bool batch = parser.isSet(screenshotOption) || parser.isSet(latencyOption) || parser.isSet(dragOption);
+    if (parser.isSet(latencyOption) || parser.isSet(dragOption)) window.setChartResolution({400, 200});
     const bool loaded = files.size() == 1
                             ? window.openFile(files.front())
                             : window.loadPreset(parser.isSet(presetOption)
@@ -254,6 +354,7 @@ int main(int argc, char** argv) {
     // A session that crashed left its autosave: offer it (not in the batch modes).
     if (!batch) QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     if (parser.isSet(latencyOption)) return measureLatency(app, window);
+    if (parser.isSet(dragOption)) return measureDrag(app, window);
 
     if (parser.isSet(screenshotOption)) {
         const QString out = parser.value(screenshotOption);

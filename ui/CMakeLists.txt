@@ -49,6 +49,7 @@ add_library(strutt_ui
   src/views/sweep_view.cpp
   src/window/help_dialogs.cpp
   src/window/main_window.cpp
+  src/window/main_window_chart.cpp
   src/window/main_window_export.cpp
   src/window/main_window_readout.cpp
   src/window/result_views.cpp

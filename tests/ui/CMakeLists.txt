@@ -29,6 +29,7 @@ add_executable(strutt_ui_tests
   window/test_layout.cpp
   window/test_trust_more.cpp
   window/test_readout.cpp
+  window/test_preview.cpp
   views/test_study_view.cpp)
 target_include_directories(strutt_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/ui/src)
 target_link_libraries(strutt_ui_tests PRIVATE strutt::ui Qt6::Test GTest::gtest strutt_warnings)

@@ -202,7 +202,11 @@ void SceneEditor::buildLayout() {
                 slider->setMinimumWidth(60);
                 f.slider = slider;
                 const QString path = f.path;
-                connect(slider, &QSlider::sliderPressed, this, [this] { ++m_dragCounter; });
+                connect(slider, &QSlider::sliderPressed, this, [this] {
+                    ++m_dragCounter;
+                    emit sliderDragStarted();
+                });
+                connect(slider, &QSlider::sliderReleased, this, [this] { emit sliderDragFinished(); });
                 connect(slider, &QSlider::valueChanged, this, [this, path](int position) {
                     if (Field* target = field(path)) onSliderMoved(*target, position);
                 });
@@ -467,6 +471,12 @@ QString SceneEditor::groupOf(const QString& path) const {
 QDoubleSpinBox* SceneEditor::spinBox(const QString& path) const {
     const Field* f = field(path);
     return f != nullptr ? f->spinBox : nullptr;
+}
+
+bool SceneEditor::isDragging() const {
+    for (const Field& f : m_fields)
+        if (f.slider != nullptr && f.slider->isSliderDown()) return true;
+    return false;
 }
 
 QSlider* SceneEditor::slider(const QString& path) const {

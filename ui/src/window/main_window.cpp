@@ -43,7 +43,6 @@
 namespace strutt::ui {
 namespace {
 
-constexpr int kDebounceMs = 150;
 constexpr int kProgressSteps = 1000;
 constexpr int kDefaultAutosaveMs = 60 * 1000;
 constexpr int kDefaultAutosaveDelayMs = 2000;
@@ -63,7 +62,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_runner = new ChartJobRunner(this);
     m_rerunTimer = new QTimer(this);
     m_rerunTimer->setSingleShot(true);
-    m_rerunTimer->setInterval(kDebounceMs);
+    m_rerunTimer->setInterval(kChartDebounceMs);
     m_autosaveTimer = new QTimer(this);
     m_autosaveTimer->setInterval(kDefaultAutosaveMs);
     // Debounced: a few seconds after the last edit (issue #13: an edit followed by a kill -9
@@ -106,6 +105,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(m_runner, &ChartJobRunner::finishedResult, this, &MainWindow::onFinished);
     connect(m_runner, &ChartJobRunner::failed, this, &MainWindow::onFailed);
     connect(m_runner, &ChartJobRunner::progress, this, &MainWindow::onProgress);
+    wirePreview();
     connect(m_stability, &StabilityTab::cellHovered, this, &MainWindow::onCellHovered);
     connect(m_stability, &StabilityTab::pointClicked, this, &MainWindow::onPointClicked);
     // The chart's context menu: Copy image and Export… of the Stability tab (the tab shown).
@@ -567,121 +567,6 @@ void MainWindow::buildStatusBar() {
         setRunning(false);
         setMessage(tr("Chart cancelled"));
     });
-}
-
-// --- Chart ------------------------------------------------------------------------------------
-
-void MainWindow::onSceneEdited(const strutt::Scene& scene) {
-    axisPanel()->setScene(scene);
-    m_autosaveDirty = true;
-    if (!m_crashed) m_autosaveDelayTimer->start();
-    // Edits the Floquet analysis never reads (load, backlash, contact loss, name) keep the chart.
-    const bool sameChart = (m_chartCurrent || m_runner->isRunning()) &&
-                           stabilityInputs(scene) == stabilityInputs(m_chartScene);
-    if (!sameChart) scheduleChart();
-    if (sameChart && scene.load.operatingFm != m_shownOperatingFm) {
-        // The operating speed is read by no analysis: the chart stays, its line and the status move.
-        m_stability->setOverlays(withOperatingLine(m_baseOverlays));
-        if (m_chartCurrent) setMessage(m_chartMessage + designPointText());
-    }
-    m_shownOperatingFm = scene.load.operatingFm;
-    emit sceneChanged(scene);
-}
-
-void MainWindow::scheduleChart() {
-    m_chartCurrent = false;
-    m_runner->cancel();
-    setRunning(true);
-    m_rerunTimer->start();
-    updateTitle();
-}
-
-void MainWindow::runChart() {
-    m_chartScene = scene();
-    m_chartSpec = axisPanel()->spec(m_resolution);
-    if (const auto errors = m_chartSpec.validate(m_chartScene); !errors.empty()) {
-        onFailed(QString::fromStdString(formatErrors(errors)));
-        return;
-    }
-    // The multiple-scales tongues, then the design point: the scene's own value of each axis
-    // that is a scene field, as a solid line labelled "scene ..." (issue #13: how far the
-    // design is from the nearest tongue). Last, so the hover's tongue pairs stay intact.
-    QVector<ChartOverlayCurve> overlays = tongueOverlays(m_chartScene, m_chartSpec);
-    for (const ChartAxis* axis : {&m_chartSpec.x, &m_chartSpec.y}) {
-        if (axis->isFm()) continue;
-        const auto value = numericField(m_chartScene, axis->name);
-        const ChartAxis& other = axis == &m_chartSpec.x ? m_chartSpec.y : m_chartSpec.x;
-        if (!value || *value < std::min(axis->min, axis->max) || *value > std::max(axis->min, axis->max)) continue;
-        ChartOverlayCurve line;
-        line.label = tr("scene %1 = %2").arg(QString::fromStdString(axis->name)).arg(*value, 0, 'g', 6);
-        line.dashed = false;
-        for (const double t : {other.min, other.max})
-            line.points.push_back(axis == &m_chartSpec.y ? QPointF(t, *value) : QPointF(*value, t));
-        overlays.push_back(line);
-    }
-    m_baseOverlays = overlays;
-    m_stability->setOverlays(withOperatingLine(overlays));
-    m_progressBar->setValue(0);
-    setMessage(tr("Computing %1 x %2 cells...").arg(m_chartSpec.x.count).arg(m_chartSpec.y.count));
-    m_runner->start(m_chartScene, m_chartSpec);
-}
-
-QVector<ChartOverlayCurve> MainWindow::withOperatingLine(QVector<ChartOverlayCurve> overlays) const {
-    // The design's operating speed (load.operating_fm) as a solid line across an fm axis; with
-    // the scene's value of the other axis it marks the design point (issue #13).
-    const double fmOp = scene().load.operatingFm;
-    for (const ChartAxis* axis : {&m_chartSpec.x, &m_chartSpec.y}) {
-        if (!axis->isFm() || !(fmOp > 0.0) || fmOp < std::min(axis->min, axis->max) || fmOp > std::max(axis->min, axis->max))
-            continue;
-        const ChartAxis& other = axis == &m_chartSpec.x ? m_chartSpec.y : m_chartSpec.x;
-        ChartOverlayCurve line;
-        const FrequencyUnit unit = axisPanel()->frequencyUnit();
-        line.label = unit == FrequencyUnit::Rpm ? tr("operating n1 = %1 rpm").arg(fmOp * frequencyFactor(unit, scene()), 0, 'g', 6)
-                                                : tr("operating f_m = %1").arg(fmOp, 0, 'g', 6);
-        line.dashed = false;
-        for (const double t : {other.min, other.max})
-            line.points.push_back(axis == &m_chartSpec.x ? QPointF(fmOp, t) : QPointF(t, fmOp));
-        overlays.push_back(line);
-    }
-    return overlays;
-}
-
-void MainWindow::onPartial(std::shared_ptr<const strutt::StabilityChart> chart) {
-    m_shownScene = m_chartScene;
-    m_shownSpec = m_chartSpec;
-    m_stability->showChart(std::move(chart), m_chartScene, true);
-}
-
-void MainWindow::onFinished(const strutt::ui::ChartResult& result) {
-    const std::shared_ptr<const strutt::StabilityChart> shared = result.chart;  // outlives the call
-    const strutt::StabilityChart& chart = *shared;
-    m_shownScene = m_chartScene;
-    m_shownSpec = m_chartSpec;
-    m_stability->showChart(shared, m_chartScene, false, result.cellImage);
-    setRunning(false);
-    m_progressBar->setValue(kProgressSteps);
-    m_chartCurrent = chart.status != Status::Cancelled;
-    m_chartMessage = tr("Chart: %1 cells in %2 s (boundaries %3 s)")
-                         .arg(chart.computedCells)
-                         .arg(chart.seconds, 0, 'f', 2)
-                         .arg(chart.boundarySeconds, 0, 'f', 2);
-    setMessage(m_chartMessage + designPointText());
-    if (m_chartCurrent) emit chartFinished();
-}
-
-void MainWindow::onFailed(const QString& message) {
-    setRunning(false);
-    m_lastError = message;
-    setMessage(tr("Chart failed: %1").arg(message));
-}
-
-void MainWindow::onProgress(double fraction) {
-    m_progressBar->setValue(static_cast<int>(std::lround(fraction * kProgressSteps)));
-}
-
-void MainWindow::setRunning(bool running) {
-    m_cancelButton->setEnabled(running);
-    if (running) m_progressBar->setValue(0);
 }
 
 void MainWindow::setMessage(const QString& text) {

@@ -60,6 +60,9 @@ public:
     [[nodiscard]] QDoubleSpinBox* spinBox(const QString& path) const;
     /// The slider of a field that has one (epsilon, mu, beta, c, zeta), or null.
     [[nodiscard]] QSlider* slider(const QString& path) const;
+    /// True while one of the sliders is held down (a drag: the Stability tab shows live
+    /// previews, issue #15 item 6).
+    [[nodiscard]] bool isDragging() const;
     /// The check box of an effect path, or null.
     [[nodiscard]] QCheckBox* effectBox(const QString& path) const;
     [[nodiscard]] QComboBox* bendingFormBox() const { return m_bendingForm; }
@@ -107,6 +110,9 @@ signals:
     void editRejected(const QString& message);
     /// Every field holds a valid value again (after a rejection).
     void errorsCleared();
+    /// A slider was pressed / released (its value edits arrive between the two).
+    void sliderDragStarted();
+    void sliderDragFinished();
 
 private:
     struct Field;

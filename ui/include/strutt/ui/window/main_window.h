@@ -2,6 +2,7 @@
 // The Strutt main window: wires the scene editor, the result tabs (Stability first, then the
 // views the lead adds), the chart job runner, files, autosave and export.
 
+#include <QElapsedTimer>
 #include <QList>
 #include <QMainWindow>
 #include <QMetaType>
@@ -66,6 +67,32 @@ public:
     [[nodiscard]] StabilityTab* stabilityTab() const { return m_stability; }
 
     // --- Scene and chart ----------------------------------------------------------------
+    /// Delay between the last edit and the start of the full chart (each edit restarts it).
+    static constexpr int kChartDebounceMs = 150;
+    /// Live previews during a slider drag (issue #15 item 6): at most this many cells (the
+    /// 100 x 50 preview of the 400 x 200 chart), computed like the full chart (same tolerance
+    /// and method) without the coarse pass, boundaries, tongue labels or refinement.
+    static constexpr int kPreviewCells = 100 * 50;
+    /// A drag step arriving while a preview computes cancels and restarts it when that preview
+    /// started less than this long ago; an older one finishes and the newest value (only the
+    /// newest: nothing is queued) starts the moment it is shown. So a preview is shown at least
+    /// every kPreviewRestartMs + one preview's time, however fast the slider moves.
+    static constexpr int kPreviewRestartMs = 12;
+    /// What one live preview may cost to compute: its cell count is this over the measured
+    /// cost of a cell (the last previews', at first the last full chart's), so that previews
+    /// keep up with the drag on a slow machine too; at least kMinPreviewCells.
+    static constexpr double kPreviewBudgetSeconds = 0.015;
+    static constexpr int kMinPreviewCells = 20 * 10;
+    /// The spec of the live previews of a chart spec: the same axes and settings, the counts
+    /// scaled by one factor to at most maxCells cells (at least 2 per axis), no coarse pass, no
+    /// boundaries, no tongue identification, no narrow-tongue probe, refinement off.
+    [[nodiscard]] static strutt::ChartSpec previewSpec(strutt::ChartSpec full, int maxCells = kPreviewCells);
+    /// The cell count of the next live preview (kMinPreviewCells ... kPreviewCells). Chosen at
+    /// the start of a drag; during it, it only shrinks (a preview over 1.5x its budget), so that
+    /// the preview grid, and with it the axes, stays the same from preview to preview.
+    [[nodiscard]] int previewCells() const { return m_previewCells; }
+    /// Live previews shown since the window was created.
+    [[nodiscard]] int previewsShown() const { return m_previewsShown; }
     /// Chart grid size (tests use small ones); applies from the next run.
     void setChartResolution(ChartResolution resolution);
     /// Shows the scene (not undoable: clears the undo stack), resets the chart axes and reruns.
@@ -163,6 +190,8 @@ signals:
     void pointActivated(const strutt::Scene& sceneAtPoint, double fm);
     /// The edited scene changed (edit, undo, open, preset); for the result views.
     void sceneChanged(const strutt::Scene& scene);
+    /// A live preview of a slider drag is shown; seconds: its computation (worker wall time).
+    void previewShown(double seconds);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -178,6 +207,12 @@ private:
     void onFinished(const strutt::ui::ChartResult& result);
     void onFailed(const QString& message);
     void onProgress(double fraction);
+    void wirePreview();
+    void schedulePreview();
+    void startPreview();
+    void onPreviewFinished(const strutt::ui::ChartResult& result);
+    void onDragStarted();
+    void onDragFinished();
     void onCellHovered(double x, double y, const strutt::ChartCell& cell);
     void onPointClicked(double x, double y);
     void setRunning(bool running);
@@ -202,6 +237,14 @@ private:
     };
     QList<View> m_views;
     ChartJobRunner* m_runner = nullptr;
+    ChartJobRunner* m_previewRunner = nullptr;  ///< live previews of a slider drag
+    QElapsedTimer m_previewClock;               ///< since the running preview started
+    bool m_previewPending = false;  ///< a drag step arrived after the running preview started
+    int m_previewsShown = 0;
+    double m_secondsPerCell = 0.0;  ///< measured wall time per chart cell (0: not yet)
+    int m_previewCells = kPreviewCells;
+    strutt::Scene m_previewScene;  ///< the scene and spec of the preview in flight
+    strutt::ChartSpec m_previewSpec;
     QTimer* m_rerunTimer = nullptr;
     QTimer* m_autosaveTimer = nullptr;
     QTimer* m_autosaveDelayTimer = nullptr;  ///< debounced autosave after each edit
