@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -124,6 +125,55 @@ TEST_F(StudyFixture, AClickOnADesignLoadsItIntoTheEditorUndoably) {
     const QPoint between = plot->positionOf(QPointF(v[0] + 0.1, v[1] + 0.05)).toPoint();
     QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, between);
     EXPECT_EQ(chosen.count(), 1);
+}
+
+
+TEST_F(StudyFixture, ParallelCoordinatesScaleEachColumnAndAClickOnALinePicksItsDesign) {
+    study->setPlotKind(StudyView::PlotKind::ParallelCoordinates);
+    const StudyView::ParallelColumns pc = study->parallelColumns();
+    // Every column with values: both varied paths and the metrics (the margin may have none when
+    // no design has an unstable interval; then it is left out).
+    ASSERT_GE(pc.columns.size(), 4);
+    EXPECT_EQ(pc.columns[0], QStringLiteral("mesh.contact_ratio"));
+    EXPECT_EQ(pc.columns[1], QStringLiteral("friction.mu"));
+    EXPECT_DOUBLE_EQ(pc.lo[0], 1.2);
+    EXPECT_DOUBLE_EQ(pc.hi[0], 1.8);
+    EXPECT_DOUBLE_EQ(pc.lo[1], 0.0);
+    EXPECT_DOUBLE_EQ(pc.hi[1], 0.2);
+    ASSERT_EQ(pc.designs.size(), 12u);
+    const StudySpec spec = smallSpec();
+    const auto& rows = study->result()->rows;
+    for (std::size_t r = 0; r < pc.designs.size(); ++r) {
+        const std::vector<double> v = spec.designValues(pc.designs[r]);
+        EXPECT_NEAR(pc.scaled[r][0], (v[0] - 1.2) / 0.6, 1e-12);
+        EXPECT_NEAR(pc.scaled[r][1], v[1] / 0.2, 1e-12);
+        const int sigma = static_cast<int>(pc.columns.indexOf(QStringLiteral("max_sigma")));
+        ASSERT_GE(sigma, 0);
+        const double lo = pc.lo[sigma], hi = pc.hi[sigma];
+        EXPECT_NEAR(pc.scaled[r][sigma], hi > lo ? (rows[r].maxSigma - lo) / (hi - lo) : 0.5, 1e-12);
+    }
+    // Each design's vertices are drawn where the scaled values map, and a click on one picks
+    // that design.
+    PlotView* plot = study->plotView();
+    const long long design = 7;
+    // The midpoint of its segment between the first two axes (off both axis lines) is drawn.
+    const QPoint pixel = plot->positionOf(QPointF(1.5, 0.5 * (pc.scaled[design][0] + pc.scaled[design][1]))).toPoint();
+    const QImage shot = plot->viewport()->grab().toImage();
+    const qreal dpr = shot.devicePixelRatio();
+    int darkest = 255;
+    for (int dy = -1; dy <= 1; ++dy)  // within a pixel: the line is 1.2 px wide, antialiased
+        darkest = std::min(darkest, shot.pixelColor(QPoint(pixel.x(), pixel.y() + dy) * dpr).lightness());
+    EXPECT_LT(darkest, 200) << "the design's line passes through the midpoint of its segment";
+    QSignalSpy chosen(study, &StudyView::designChosen);
+    const QPoint onFirstAxis = plot->positionOf(QPointF(1.0, pc.scaled[design][0])).toPoint();
+    QTest::mouseClick(plot->viewport(), Qt::LeftButton, Qt::NoModifier, onFirstAxis);
+    ASSERT_EQ(chosen.count(), 1);
+    // Several designs share the vertex on the first axis (same contact ratio): any of them has it.
+    const long long picked = chosen.at(0).at(1).toLongLong();
+    EXPECT_EQ(spec.designValues(picked)[0], spec.designValues(design)[0]);
+    const QImage image = renderExportImage(*study, QSize(1200, 800), 144);
+    ASSERT_FALSE(image.isNull());
+    image.save(QStringLiteral(STRUTT_TEST_OUTPUT_DIR "/study_parallel.png"));
 }
 
 }  // namespace

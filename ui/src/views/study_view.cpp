@@ -151,7 +151,19 @@ void StudyView::buildControls() {
         c->setMinimumContentsLength(14);
         connect(c, &QComboBox::currentTextChanged, this, [this] { refreshPlot(); });
     }
-    plotRow->addWidget(new QLabel(tr("Plot x"), this));
+    m_plotKind = new QComboBox(this);
+    m_plotKind->setObjectName(QStringLiteral("studyPlotKind"));
+    m_plotKind->addItems({tr("scatter"), tr("parallel coordinates")});
+    m_plotKind->setToolTip(tr("scatter: every design a point over the chosen x and y; parallel coordinates: every "
+                              "design a line across all varied paths and metrics, each axis scaled to its range"));
+    connect(m_plotKind, &QComboBox::currentIndexChanged, this, [this] {
+        const bool scatter = plotKind() == PlotKind::Scatter;
+        m_xColumn->setEnabled(scatter);
+        m_yColumn->setEnabled(scatter);
+        refreshPlot();
+    });
+    plotRow->addWidget(m_plotKind);
+    plotRow->addWidget(new QLabel(tr("x"), this));
     plotRow->addWidget(m_xColumn);
     plotRow->addWidget(new QLabel(tr("y"), this));
     plotRow->addWidget(m_yColumn);

@@ -1,8 +1,10 @@
 // StudyView: the design plot (every design a point, coloured by a metric in eight classes, the
-// Pareto front of the two plotted metrics), the click that picks a design, and its export.
+// Pareto front of the two plotted metrics; or parallel coordinates, every design a polyline
+// across all columns), the click that picks a design, and its export.
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "plots/plot_chart.h"
 #include "plots/plot_render.h"
@@ -75,9 +77,99 @@ std::vector<long long> StudyView::paretoFront() const {
     return front;
 }
 
+StudyView::PlotKind StudyView::plotKind() const {
+    return m_plotKind != nullptr && m_plotKind->currentIndex() == 1 ? PlotKind::ParallelCoordinates : PlotKind::Scatter;
+}
+
+void StudyView::setPlotKind(PlotKind kind) { m_plotKind->setCurrentIndex(kind == PlotKind::ParallelCoordinates ? 1 : 0); }
+
+int StudyView::colourClass(const StudyRow& row, double lo, double hi) const {
+    const auto c = columnValue(row, m_colourColumn->currentText());
+    if (!c) return -1;
+    return hi > lo ? std::clamp(static_cast<int>(std::floor((*c - lo) / (hi - lo) * 8.0)), 0, 7) : 0;
+}
+
+StudyView::ParallelColumns StudyView::parallelColumns() const {
+    ParallelColumns out;
+    if (!m_result) return out;
+    // Every column with at least one value, in plotColumns() order (varied paths, then metrics).
+    for (const QString& column : plotColumns()) {
+        detail::Extent e;
+        for (const StudyRow& row : m_result->rows)
+            if (const auto v = columnValue(row, column)) e.add(*v);
+        if (e.empty()) continue;
+        out.columns << column;
+        out.lo.push_back(e.lo);
+        out.hi.push_back(e.hi);
+    }
+    for (const StudyRow& row : m_result->rows) {
+        std::vector<double> scaled;
+        for (qsizetype k = 0; k < out.columns.size(); ++k) {
+            const auto v = columnValue(row, out.columns[k]);
+            const double lo = out.lo[static_cast<std::size_t>(k)], hi = out.hi[static_cast<std::size_t>(k)];
+            scaled.push_back(!v ? std::numeric_limits<double>::quiet_NaN() : hi > lo ? (*v - lo) / (hi - lo) : 0.5);
+        }
+        out.designs.push_back(row.design);
+        out.scaled.push_back(std::move(scaled));
+    }
+    return out;
+}
+
+detail::PlotChart* StudyView::buildParallelChart() const {
+    using detail::Extent;
+    const ParallelColumns pc = parallelColumns();
+    if (pc.columns.size() < 2) return new detail::PlotChart(tr("Parallel coordinates need two columns with values"));
+    const QString cc = m_colourColumn->currentText();
+    detail::AxisSpec xs = detail::axis(QString());
+    for (const QString& column : pc.columns) xs.categories.push_back(column);
+    Extent ex, ey;
+    ex.add(0.75), ex.add(pc.columns.size() + 0.25);
+    ey.add(0.0), ey.add(1.0);
+    auto* chart = new detail::PlotChart(
+        tr("Design study: %1 designs across %2 columns, colour: %3").arg(pc.designs.size()).arg(pc.columns.size()).arg(columnTitle(cc, m_resultScene)),
+        xs, ex, detail::axis(tr("value scaled to the column's range (0 = its min, 1 = its max)"), false, false, true), ey);
+    // Each column's range at its ends; the axes themselves as thin vertical lines.
+    for (qsizetype k = 0; k < pc.columns.size(); ++k) {
+        const double x = static_cast<double>(k + 1);
+        chart->addVerticalLine(x, detail::seriesPen(QColor(120, 120, 120), 0.8));
+        chart->addText(x, 1.0, shortNumber(pc.hi[static_cast<std::size_t>(k)]), QPointF(3, -2), QColor(60, 60, 60));
+        chart->addText(x, 0.0, shortNumber(pc.lo[static_cast<std::size_t>(k)]), QPointF(3, -14), QColor(60, 60, 60));
+    }
+    // One series per colour class (a polyline per design, NaN between designs).
+    Extent ec;
+    for (const StudyRow& row : m_result->rows)
+        if (const auto c = columnValue(row, cc)) ec.add(*c);
+    QVector<double> lx[9], ly[9];
+    for (std::size_t r = 0; r < pc.designs.size(); ++r) {
+        const int k = colourClass(m_result->rows[r], ec.lo, ec.hi);  // pc's rows are the result's
+        QVector<double>& x = lx[k < 0 ? 8 : k];
+        QVector<double>& y = ly[k < 0 ? 8 : k];
+        for (qsizetype j = 0; j < pc.columns.size(); ++j) {
+            x << static_cast<double>(j + 1);
+            y << pc.scaled[r][static_cast<std::size_t>(j)];
+        }
+        x << static_cast<double>(pc.columns.size()), y << std::numeric_limits<double>::quiet_NaN();
+    }
+    QVector<detail::LegendItem> legend;
+    const double width = pc.designs.size() > 2000 ? 0.6 : 1.2;
+    if (!lx[8].isEmpty()) {
+        chart->addCurve(lx[8], ly[8], detail::seriesPen(QColor(170, 170, 170), width));
+        legend.push_back({tr("no colour value"), QColor(170, 170, 170), detail::LegendItem::Box});
+    }
+    for (int k = 0; k < 8; ++k) {
+        if (lx[k].isEmpty()) continue;
+        chart->addCurve(lx[k], ly[k], detail::seriesPen(kClasses[k], width));
+        const double a = ec.lo + (ec.hi - ec.lo) * k / 8.0, b = ec.lo + (ec.hi - ec.lo) * (k + 1) / 8.0;
+        legend.push_back({QStringLiteral("%1 … %2").arg(shortNumber(a), shortNumber(b)), kClasses[k], detail::LegendItem::Box});
+    }
+    chart->setLegendOutside(legend);
+    return chart;
+}
+
 detail::PlotChart* StudyView::buildChart() const {
     using detail::Extent;
     if (!m_result) return new detail::PlotChart(tr("Choose what to vary and press Run"));
+    if (plotKind() == PlotKind::ParallelCoordinates) return buildParallelChart();
     const QString xc = m_xColumn->currentText(), yc = m_yColumn->currentText(), cc = m_colourColumn->currentText();
     Extent ex, ey, ec;
     for (const StudyRow& row : m_result->rows) {
@@ -96,12 +188,11 @@ detail::PlotChart* StudyView::buildChart() const {
     for (const StudyRow& row : m_result->rows) {
         const auto x = columnValue(row, xc), y = columnValue(row, yc);
         if (!x || !y) continue;
-        const auto c = columnValue(row, cc);
-        if (!c) {
+        const int k = colourClass(row, lo, hi);
+        if (k < 0) {
             gx << *x, gy << *y;
             continue;
         }
-        const int k = hi > lo ? std::clamp(static_cast<int>(std::floor((*c - lo) / (hi - lo) * 8.0)), 0, 7) : 0;
         cx[k] << *x, cy[k] << *y;
     }
     const double size = m_result->rows.size() > 2000 ? 6.0 : 9.0;
@@ -144,6 +235,17 @@ long long StudyView::designNear(QPointF value) const {
     const QPointF at = chart->toPixel(value.x(), value.y());
     long long best = -1;
     double bestDistance = 12.0;  // pixels: a click beside every design picks none
+    if (plotKind() == PlotKind::ParallelCoordinates) {  // the nearest vertex of a design's line
+        const ParallelColumns pc = parallelColumns();
+        for (std::size_t r = 0; r < pc.designs.size(); ++r)
+            for (std::size_t j = 0; j < pc.scaled[r].size(); ++j) {
+                if (!std::isfinite(pc.scaled[r][j])) continue;
+                const QPointF q = chart->toPixel(static_cast<double>(j + 1), pc.scaled[r][j]);
+                const double d = std::hypot(q.x() - at.x(), q.y() - at.y());
+                if (d < bestDistance) bestDistance = d, best = pc.designs[r];
+            }
+        return best;
+    }
     for (const StudyRow& row : m_result->rows) {
         const auto x = columnValue(row, xc), y = columnValue(row, yc);
         if (!x || !y) continue;

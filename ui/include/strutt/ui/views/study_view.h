@@ -5,7 +5,7 @@
 // nonlinear speed sweeps the largest u_rms and the contact-loss fraction), run on the thread
 // pool with progress and cancel. The plot shows every design as a point (x and y: a varied path
 // or a metric; colour: a metric), the Pareto front of the two plotted metrics marked (both
-// minimised, margin maximised); a click loads the nearest design into the editor as one undoable
+// minimised, margin maximised), or as a polyline across every column (parallel coordinates); a click loads the nearest design into the editor as one undoable
 // edit. PNG / SVG of the plot and the study CSV (the rows of strutt-cli study) export.
 
 #include <QString>
@@ -59,6 +59,21 @@ public:
     /// Plot choices: "design value" columns (varied paths) then metric columns.
     [[nodiscard]] QStringList plotColumns() const;
     void setPlotColumns(const QString& x, const QString& y, const QString& colour);
+    /// The plot kind: every design a point over two columns, or (parallel coordinates) every
+    /// design a polyline across all columns, each column scaled to its own min ... max.
+    enum class PlotKind { Scatter, ParallelCoordinates };
+    void setPlotKind(PlotKind kind);
+    [[nodiscard]] PlotKind plotKind() const;
+    /// Parallel coordinates: each plotted column with its range, and each design's scaled value
+    /// (v - min) / (max - min) in [0, 1] per column (NaN where it has none; 0.5 for a column of
+    /// one value). Rows in design order.
+    struct ParallelColumns {
+        QStringList columns;
+        std::vector<double> lo, hi;
+        std::vector<long long> designs;
+        std::vector<std::vector<double>> scaled;  ///< [design row][column]
+    };
+    [[nodiscard]] ParallelColumns parallelColumns() const;
     /// The design indices on the Pareto front of the plotted x and y (empty unless both are metrics).
     [[nodiscard]] std::vector<long long> paretoFront() const;
     [[nodiscard]] PlotView* plotView() const { return m_plot; }
@@ -91,6 +106,8 @@ private:
     void onFinished(strutt::StudyResult result, quint64 generation);
     void refreshPlot();
     [[nodiscard]] detail::PlotChart* buildChart() const;
+    [[nodiscard]] detail::PlotChart* buildParallelChart() const;
+    [[nodiscard]] int colourClass(const strutt::StudyRow& row, double lo, double hi) const;
     [[nodiscard]] std::optional<double> columnValue(const strutt::StudyRow& row, const QString& column) const;
 
     strutt::Scene m_scene;
@@ -112,6 +129,7 @@ private:
     QComboBox* m_xColumn = nullptr;
     QComboBox* m_yColumn = nullptr;
     QComboBox* m_colourColumn = nullptr;
+    QComboBox* m_plotKind = nullptr;
     PlotView* m_plot = nullptr;
     bool m_running = false;
     quint64 m_generation = 0;
