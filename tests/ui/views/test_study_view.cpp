@@ -3,6 +3,7 @@
 // point loads exactly that design into the editor as one undoable edit.
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -174,6 +175,53 @@ TEST_F(StudyFixture, ParallelCoordinatesScaleEachColumnAndAClickOnALinePicksItsD
     const QImage image = renderExportImage(*study, QSize(1200, 800), 144);
     ASSERT_FALSE(image.isNull());
     image.save(QStringLiteral(STRUTT_TEST_OUTPUT_DIR "/study_parallel.png"));
+}
+
+TEST_F(StudyFixture, RandomStudiesRoundTripTheirSpecAndRunCoreRunStudy) {
+    StudySpec spec = smallSpec();
+    spec.grid.clear();
+    StudyRandomAxis mu;
+    mu.path = "friction.mu";
+    mu.distribution = StudyDistribution::Normal;
+    mu.a = 0.1;
+    mu.b = 0.03;
+    StudyRandomAxis c;
+    c.path = "mesh.contact_ratio";
+    c.distribution = StudyDistribution::Normal;
+    c.a = 1.5;
+    c.b = 0.1;
+    spec.random = {c, mu};
+    spec.samples = 7;
+    spec.seed = 42;
+    spec.metrics = {StudyMetric::MaxSigma};
+    study->setSpec(spec);
+    const StudySpec shown = study->spec();
+    ASSERT_EQ(shown.grid.size(), 0u);
+    ASSERT_EQ(shown.random.size(), 2u);
+    EXPECT_EQ(shown.random[0].path, "mesh.contact_ratio");
+    EXPECT_EQ(shown.random[1].distribution, StudyDistribution::Normal);
+    EXPECT_DOUBLE_EQ(shown.random[1].a, 0.1);
+    EXPECT_DOUBLE_EQ(shown.random[1].b, 0.03);
+    EXPECT_EQ(shown.samples, 7);
+    EXPECT_EQ(shown.seed, 42u);
+    QSignalSpy done(study, &StudyView::resultChanged);
+    ASSERT_TRUE(study->run()) << study->message().toStdString();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return done.count() == 1; }, kTimeoutMs));
+    // The same designs and rows as core runStudy of the same spec (seeded: bit for bit).
+    const StudyResult direct = runStudy(base, shown);
+    std::string csv = studyCsvHeader(shown);
+    for (const StudyRow& row : direct.rows) csv += studyCsvRow(shown, row);
+    EXPECT_EQ(study->csvText().toStdString(), csv);
+    EXPECT_EQ(study->result()->rows.size(), 7u);
+    // Switching the kind converts the spread: uniform from mean - 2 sd to mean + 2 sd.
+    auto* kind = study->findChild<QComboBox*>(QStringLiteral("studyDesignKind"));
+    ASSERT_NE(kind, nullptr);
+    kind->setCurrentIndex(1);
+    const StudySpec uniform = study->spec();
+    ASSERT_EQ(uniform.random.size(), 2u);
+    EXPECT_EQ(uniform.random[1].distribution, StudyDistribution::Uniform);
+    EXPECT_NEAR(uniform.random[1].a, 0.04, 1e-12);
+    EXPECT_NEAR(uniform.random[1].b, 0.16, 1e-12);
 }
 
 }  // namespace

@@ -87,9 +87,11 @@ void StudyView::buildControls() {
         a.count = countBox(this, 1, 1000, i == 0 ? 8 : 6, tr("values on this axis"));
         grid->addWidget(new QLabel(i == 0 ? tr("Vary") : tr("and"), this), i, 0);
         grid->addWidget(a.path, i, 1);
-        grid->addWidget(new QLabel(tr("from"), this), i, 2);
+        a.minLabel = new QLabel(tr("from"), this);
+        a.maxLabel = new QLabel(tr("to"), this);
+        grid->addWidget(a.minLabel, i, 2);
         grid->addWidget(a.min, i, 3);
-        grid->addWidget(new QLabel(tr("to"), this), i, 4);
+        grid->addWidget(a.maxLabel, i, 4);
         grid->addWidget(a.max, i, 5);
         grid->addWidget(new QLabel(tr("values"), this), i, 6);
         grid->addWidget(a.count, i, 7);
@@ -109,6 +111,21 @@ void StudyView::buildControls() {
     grid->addWidget(m_fmCount, 2, 7);
     m_operatingFm->setPrefix(tr("operating "));
     m_operatingFm->setMaximumWidth(200);
+    m_designKind = new QComboBox(this);
+    m_designKind->setObjectName(QStringLiteral("studyDesignKind"));
+    m_designKind->addItems({tr("full-factorial grid"), tr("random, uniform from .. to"), tr("random, normal (mean, sd)")});
+    m_designKind->setToolTip(tr("grid: every combination of the values; random: samples drawn per path (seeded: the same "
+                                "seed gives the same designs, whatever the thread count)"));
+    m_samples = countBox(this, 1, 1000000, 100, tr("random designs"));
+    m_seed = countBox(this, 0, 2000000000, 1, tr("seed of the random designs"));
+    m_seed->setPrefix(tr("seed "));
+    grid->addWidget(new QLabel(tr("Designs"), this), 3, 0);
+    grid->addWidget(m_designKind, 3, 1);
+    grid->addWidget(new QLabel(tr("samples"), this), 3, 2);
+    grid->addWidget(m_samples, 3, 3);
+    grid->addWidget(m_seed, 3, 5);
+    connect(m_designKind, &QComboBox::currentIndexChanged, this, [this] { updateDesignKind(); });
+    updateDesignKind();
     grid->setColumnStretch(8, 1);
     layout->addLayout(grid);
 
@@ -224,6 +241,7 @@ void StudyView::resetRange(Axis& a) {
     const bool none = a.path->currentText() == QLatin1String(kNone) || path.empty();
     for (QWidget* w : {static_cast<QWidget*>(a.min), static_cast<QWidget*>(a.max), static_cast<QWidget*>(a.count)})
         w->setEnabled(!none);
+    if (m_designKind != nullptr && m_designKind->currentIndex() != 0) a.count->setEnabled(false);
     if (none) return;
     // The chart's default range for the field (axis panel), else +-20 % about the scene's value.
     const ChartAxis axis = defaultAxisFor(path, m_scene);
@@ -234,8 +252,9 @@ void StudyView::resetRange(Axis& a) {
         hi = v == 0.0 ? 1.0 : 1.2 * v;
         if (lo > hi) std::swap(lo, hi);
     }
-    a.min->setValue(lo);
-    a.max->setValue(hi);
+    const bool normal = m_designKind != nullptr && m_designKind->currentIndex() == 2;
+    a.min->setValue(normal ? 0.5 * (lo + hi) : lo);  // normal: mean and sd, mean +- 2 sd = the range
+    a.max->setValue(normal ? (hi - lo) / 4.0 : hi);
 }
 
 void StudyView::setScene(const Scene& scene) {
@@ -262,11 +281,43 @@ void StudyView::setScene(const Scene& scene) {
         m_operatingFm->setValue(scene.load.operatingFm);
 }
 
+void StudyView::updateDesignKind() {
+    const int kind = m_designKind->currentIndex();
+    const bool wasNormal = m_shownKind == 2, isNormal = kind == 2;
+    m_shownKind = kind;
+    for (Axis& a : m_axes) {
+        // The same spread in the other form: from .. to <-> mean +- 2 sd.
+        const double p = a.min->value(), q = a.max->value();
+        if (!wasNormal && isNormal) a.min->setValue(0.5 * (p + q)), a.max->setValue(std::abs(q - p) / 4.0);
+        if (wasNormal && !isNormal) a.min->setValue(p - 2.0 * q), a.max->setValue(p + 2.0 * q);
+        const bool none = a.path->currentText() == QLatin1String(kNone) || a.path->currentText().isEmpty();
+        a.count->setEnabled(kind == 0 && !none);
+        a.minLabel->setText(kind == 2 ? tr("mean") : tr("from"));
+        a.maxLabel->setText(kind == 2 ? tr("sd") : tr("to"));
+    }
+    m_samples->setEnabled(kind != 0);
+    m_seed->setEnabled(kind != 0);
+}
+
 StudySpec StudyView::spec() const {
     StudySpec s;
+    const int kind = m_designKind->currentIndex();
     for (const Axis& a : m_axes) {
         if (a.path->currentText() == QLatin1String(kNone) || a.path->currentText().isEmpty()) continue;
-        s.grid.push_back({a.path->currentText().toStdString(), a.min->value(), a.max->value(), a.count->value()});
+        if (kind == 0) {
+            s.grid.push_back({a.path->currentText().toStdString(), a.min->value(), a.max->value(), a.count->value()});
+        } else {
+            StudyRandomAxis r;
+            r.path = a.path->currentText().toStdString();
+            r.distribution = kind == 1 ? StudyDistribution::Uniform : StudyDistribution::Normal;
+            r.a = a.min->value();
+            r.b = a.max->value();
+            s.random.push_back(r);
+        }
+    }
+    if (kind != 0) {
+        s.samples = m_samples->value();
+        s.seed = static_cast<std::uint64_t>(m_seed->value());
     }
     for (int k = 0; k < 5; ++k) {
         if (!m_metricBoxes[k]->isChecked()) continue;
@@ -281,13 +332,22 @@ StudySpec StudyView::spec() const {
 }
 
 void StudyView::setSpec(const StudySpec& spec) {
+    // The app shows one kind of design per study: the grid, else the random axes (uniform or
+    // normal; truncated normal and CSV lists are strutt-cli's).
+    const bool random = spec.grid.empty() && !spec.random.empty();
+    m_designKind->setCurrentIndex(!random ? 0 : spec.random.front().distribution == StudyDistribution::Normal ? 2 : 1);
+    if (random) {
+        m_samples->setValue(static_cast<int>(std::min<long long>(spec.samples, m_samples->maximum())));
+        m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(spec.seed, static_cast<std::uint64_t>(m_seed->maximum()))));
+    }
+    const auto count = static_cast<int>(random ? spec.random.size() : spec.grid.size());
     for (int i = 0; i < 2; ++i) {
         Axis& a = m_axes[i];
-        if (i < static_cast<int>(spec.grid.size())) {
-            a.path->setCurrentText(QString::fromStdString(spec.grid[i].path));
-            a.min->setValue(spec.grid[i].min);
-            a.max->setValue(spec.grid[i].max);
-            a.count->setValue(spec.grid[i].count);
+        if (i < count) {
+            a.path->setCurrentText(QString::fromStdString(random ? spec.random[i].path : spec.grid[i].path));
+            a.min->setValue(random ? spec.random[i].a : spec.grid[i].min);
+            a.max->setValue(random ? spec.random[i].b : spec.grid[i].max);
+            if (!random) a.count->setValue(spec.grid[i].count);
         } else if (i == 1) {
             a.path->setCurrentText(QString::fromLatin1(kNone));
         }

@@ -1,6 +1,7 @@
 #pragma once
 // Study tab (issue #16 item 5): a design study of the edited scene in the app. Up to two varied
-// scene paths (full factorial), an operating range of f_m, the metrics asked for (core runStudy:
+// scene paths (full factorial, or random samples: uniform over the ranges or normal, seeded),
+// an operating range of f_m, the metrics asked for (core runStudy:
 // unstable fraction, margin to the nearest unstable interval, largest Floquet exponent, and from
 // nonlinear speed sweeps the largest u_rms and the contact-loss fraction), run on the thread
 // pool with progress and cancel. The plot shows every design as a point (x and y: a varied path
@@ -47,7 +48,8 @@ public:
     void setScene(const strutt::Scene& scene);
     /// The spec the controls describe (not validated).
     [[nodiscard]] strutt::StudySpec spec() const;
-    /// Replaces the controls' values by spec's first two grid axes, fm range and metrics.
+    /// Replaces the controls' values by spec's first two grid axes (or random axes, uniform or
+    /// normal, with the samples and seed), fm range and metrics.
     void setSpec(const strutt::StudySpec& spec);
     /// Starts the study of the controls (false, with message(), when the spec is invalid).
     bool run();
@@ -96,10 +98,13 @@ signals:
 private:
     struct Axis {
         QComboBox* path = nullptr;
-        QDoubleSpinBox* min = nullptr;
-        QDoubleSpinBox* max = nullptr;
-        QSpinBox* count = nullptr;
+        QDoubleSpinBox* min = nullptr;  ///< grid / uniform: from; normal: the mean
+        QDoubleSpinBox* max = nullptr;  ///< grid / uniform: to; normal: the standard deviation
+        QSpinBox* count = nullptr;      ///< grid only
+        QLabel* minLabel = nullptr;
+        QLabel* maxLabel = nullptr;
     };
+    void updateDesignKind();
     void buildControls();
     void fillPaths();
     void resetRange(Axis& axis);
@@ -122,6 +127,10 @@ private:
     QSpinBox* m_fmCount = nullptr;
     QDoubleSpinBox* m_operatingFm = nullptr;
     QCheckBox* m_metricBoxes[5] = {};
+    QComboBox* m_designKind = nullptr;  ///< full factorial | random uniform | random normal
+    QSpinBox* m_samples = nullptr;
+    QSpinBox* m_seed = nullptr;
+    int m_shownKind = 0;  ///< the design kind the range boxes hold values for
     QPushButton* m_runButton = nullptr;
     QPushButton* m_cancelButton = nullptr;
     QProgressBar* m_progress = nullptr;
