@@ -45,7 +45,7 @@ class ExactBacklashOscillator {
   public:
     ExactBacklashOscillator(const Eigen::Vector3d& m, double k, double ky1, double ky2, double F,
                             double B)
-        : m_m(m), m_k(k), m_B(B) {
+        : m_m(m), m_B(B) {
         m_e << 1.0, 1.0, -1.0;
         m_Kb = Eigen::Vector3d(0.0, ky1, ky2).asDiagonal();
         m_F << F, 0.0, 0.0;
@@ -157,7 +157,7 @@ class ExactBacklashOscillator {
   private:
     Eigen::Vector3d m_m, m_e, m_F, m_omega, m_xDrive, m_xBack;
     Eigen::Matrix3d m_Kb, m_phi;
-    double m_k, m_B;
+    double m_B;  // the mesh stiffness k lives in the two equilibria and the modes
     std::vector<double> m_starts;
     std::vector<State> m_states;
     std::vector<Region> m_regions;

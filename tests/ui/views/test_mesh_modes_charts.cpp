@@ -171,8 +171,17 @@ TEST(MeshCharts, HoverReadsTheNearestSampleAndZoomReachesTheExport) {
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
     PlotView* plot = view.plotView(MeshView::Stiffness);
     const StaticResult direct = staticAnalysis(scene, MeshView::kDefaultSamples);
-    const auto& s = direct.samples[200];  // phase 0.4
-    QTest::mouseMove(plot->viewport(), plot->positionOf(QPointF(s.phase, s.k1)).toPoint());
+    // The pixel of sample 200 (phase 0.4), rounded to whole pixels: samples are less than a pixel
+    // apart, so the read-out names the sample nearest to the value under that pixel (sample 200
+    // or a neighbour).
+    const QPoint pixel = plot->positionOf(QPointF(direct.samples[200].phase, direct.samples[200].k1)).toPoint();
+    const double under = plot->valueAt(QPointF(pixel)).x();
+    std::size_t nearest = 0;
+    for (std::size_t i = 0; i < direct.samples.size(); ++i)
+        if (std::abs(direct.samples[i].phase - under) < std::abs(direct.samples[nearest].phase - under)) nearest = i;
+    ASSERT_LE(nearest > 200 ? nearest - 200 : 200 - nearest, 1u);
+    const auto& s = direct.samples[nearest];
+    QTest::mouseMove(plot->viewport(), pixel);
     const QString text = plot->readoutText();
     EXPECT_TRUE(text.contains(QStringLiteral("t / T = %1").arg(QString::number(s.phase, 'g', 4))))
         << text.toStdString();

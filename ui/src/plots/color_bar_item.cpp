@@ -67,7 +67,7 @@ double ColorBarItem::labelWidth() const {
 }
 
 QRectF ColorBarItem::titleRect() const {
-    const QFontMetricsF fm(plotFont(kPlotTextPt));
+    const QFontMetricsF fm(plotFont(kPlotAxisTitlePt));  // the bar's title reads as an axis title
     const QRectF bar = barRect();
     const double len = std::min(fm.horizontalAdvance(m_scale.title), bar.height());
     const double left = bar.right() + 1 + kTick + kLabelGap + labelWidth() + kTitleGap;
@@ -75,7 +75,7 @@ QRectF ColorBarItem::titleRect() const {
 }
 
 double ColorBarItem::requiredMargin() const {
-    const QFontMetricsF fm(plotFont(kPlotTextPt));
+    const QFontMetricsF fm(plotFont(kPlotAxisTitlePt));
     return kGap + kWidth + 1 + kTick + kLabelGap + labelWidth() + kTitleGap + fm.height() + kPad;
 }
 
@@ -109,7 +109,8 @@ void ColorBarItem::paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*)
     p->setFont(plotFont(kPlotTextPt));
     for (const ColorBarTick& t : ts) p->drawText(t.labelRect, Qt::AlignLeft | Qt::AlignVCenter, t.label);
     const QRectF tr = titleRect();
-    const QFontMetricsF fm(plotFont(kPlotTextPt));
+    p->setFont(plotFont(kPlotAxisTitlePt));
+    const QFontMetricsF fm(plotFont(kPlotAxisTitlePt));
     p->translate(tr.center());
     p->rotate(-90);
     p->drawText(QRectF(-tr.height() / 2, -tr.width() / 2, tr.height(), tr.width()), Qt::AlignCenter,

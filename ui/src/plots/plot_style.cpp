@@ -55,7 +55,7 @@ void applyPlotStyle(QChart& chart) {
 void styleAxis(QAbstractAxis& axis) {
     axis.setLabelsFont(plotFont(kPlotTextPt));
     axis.setLabelsColor(Qt::black);
-    axis.setTitleFont(plotFont(kPlotTextPt));
+    axis.setTitleFont(plotFont(kPlotAxisTitlePt));
     axis.setTitleBrush(Qt::black);
     axis.setGridLinePen(gridPen());
     axis.setLinePen(framePen());

@@ -17,7 +17,9 @@ QT_END_NAMESPACE
 namespace strutt::ui::detail {
 
 /// Point sizes at 96 dpi (1 pt = 4/3 px).
-inline constexpr double kPlotTextPt = 9.0, kPlotTitlePt = 10.0, kPlotLegendPt = 8.5;
+inline constexpr double kPlotTextPt = 9.0, kPlotTitlePt = 10.5, kPlotLegendPt = 8.5;
+/// Axis titles: between the tick labels and the chart title (the QPainter charts had 9.5 / 11 / 13).
+inline constexpr double kPlotAxisTitlePt = 10.0;
 
 /// "DejaVu Sans" (the control images were made with it; any sans serif will do) at pointSize.
 [[nodiscard]] QFont plotFont(double pointSize = kPlotTextPt, bool bold = false);

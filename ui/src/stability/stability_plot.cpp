@@ -333,7 +333,8 @@ ChartLayout StabilityPlot::snapshot(double px, QPointF origin) const {
     l.plot = box(l.plot);
     l.px = px;
     l.tickLength = 5 * px;
-    l.tickFont = l.labelFont = detail::plotFont(detail::kPlotTextPt);
+    l.tickFont = detail::plotFont(detail::kPlotTextPt);
+    l.labelFont = detail::plotFont(detail::kPlotAxisTitlePt);
     l.titleFont = detail::plotFont(detail::kPlotTitlePt, true);
     l.colorBar = box(m_bar->barRect());
     const auto bar = m_bar->ticks();
