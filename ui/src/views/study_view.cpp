@@ -205,16 +205,16 @@ void StudyView::buildControls() {
         emit designChosen(m_resultSpec.designScene(m_resultScene, d), d);
         m_status->setText(tr("design %1 loaded into the editor (Edit → Undo returns)").arg(d));
     });
-    auto* timer = new QTimer(this);
-    timer->setInterval(100);
-    connect(timer, &QTimer::timeout, this, [this] {
+    // Progress polls the run's atomic fraction, only while a study runs.
+    m_progressTimer = new QTimer(this);
+    m_progressTimer->setInterval(100);
+    connect(m_progressTimer, &QTimer::timeout, this, [this] {
         if (m_running && m_fraction) {
             const double f = m_fraction->load();
             m_progress->setValue(static_cast<int>(std::lround(1000 * f)));
             emit progressChanged(f);
         }
     });
-    timer->start();
 }
 
 void StudyView::fillPaths() {
@@ -385,6 +385,7 @@ bool StudyView::run() {
         onFinished(watcher->future().result(), generation);
     });
     m_running = true;
+    m_progressTimer->start();
     m_runButton->setEnabled(false);
     m_cancelButton->setEnabled(true);
     m_progress->setValue(0);
@@ -416,6 +417,7 @@ void StudyView::cancel() {
 void StudyView::onFinished(StudyResult result, quint64 generation) {
     if (generation != m_generation) return;  // a newer run superseded this one
     m_running = false;
+    m_progressTimer->stop();
     m_runButton->setEnabled(true);
     m_cancelButton->setEnabled(false);
     m_progress->setValue(result.status == Status::Ok ? 1000 : m_progress->value());

@@ -28,6 +28,7 @@ class QLabel;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class QTimer;
 
 namespace strutt::ui {
 
@@ -140,6 +141,7 @@ private:
     QComboBox* m_colourColumn = nullptr;
     QComboBox* m_plotKind = nullptr;
     PlotView* m_plot = nullptr;
+    QTimer* m_progressTimer = nullptr;  ///< runs only while a study runs
     bool m_running = false;
     quint64 m_generation = 0;
     std::shared_ptr<std::stop_source> m_stop;
