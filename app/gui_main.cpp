@@ -89,6 +89,15 @@ struct GapRecorder {
     }
 };
 
+/// The 1 ms timer that feeds a GapRecorder (started by the caller).
+QTimer* gapTicker(QApplication& app, GapRecorder* recorder) {
+    auto* ticker = new QTimer(&app);
+    ticker->setTimerType(Qt::PreciseTimer);
+    ticker->setInterval(1);
+    QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
+    return ticker;
+}
+
 /// Times the paint events of a widget (diagnostics of --measure-latency): the event is
 /// delivered from inside the filter so that its duration can be taken.
 class PaintTimer : public QObject {
@@ -129,10 +138,7 @@ private:
 /// exceeds 16 ms.
 int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
     auto* recorder = new GapRecorder;
-    auto* ticker = new QTimer(&app);
-    ticker->setTimerType(Qt::PreciseTimer);
-    ticker->setInterval(1);
-    QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
+    QTimer* ticker = gapTicker(app, recorder);
     auto* paints = new PaintTimer(&app);
     window.chartView()->viewport()->installEventFilter(paints);  // a QChartView paints its viewport
     const QString preset = QString::fromStdString(window.scene().name);
@@ -190,10 +196,7 @@ int measureLatency(QApplication& app, strutt::ui::MainWindow& window) {
 /// code 1 when two previews are more than 33 ms apart (or none is shown).
 int measureDrag(QApplication& app, strutt::ui::MainWindow& window) {
     auto* recorder = new GapRecorder;
-    auto* ticker = new QTimer(&app);
-    ticker->setTimerType(Qt::PreciseTimer);
-    ticker->setInterval(1);
-    QObject::connect(ticker, &QTimer::timeout, &app, [recorder] { recorder->tick(); });
+    QTimer* ticker = gapTicker(app, recorder);
     QSlider* slider = window.sceneEditor()->slider(QStringLiteral("friction.mu"));
     if (slider == nullptr) {
         std::fprintf(stderr, "strutt: --measure-drag needs a scene with a friction slider\n");
