@@ -11,6 +11,7 @@ add_executable(strutt_core_tests
   core/scene/test_scene_override_csv.cpp
   core/scene/test_scene_geometry.cpp
   core/model/test_mesh.cpp
+  core/model/test_mesh_long_approach.cpp
   core/model/test_model.cpp
   core/model/test_static.cpp
   core/model/test_assembly.cpp

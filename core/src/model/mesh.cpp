@@ -1,5 +1,7 @@
 #include "strutt/model/mesh.h"
 
+#include "model/mesh_pairs.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -35,8 +37,11 @@ struct Params {
 };
 
 /// Trailing pairs that can be in contact in [0, 1): entry gamma - j < 1 and exit
-/// gamma - j + c > 0.
-int trackedPairs(double gamma, double c) { return static_cast<int>(std::ceil(gamma + c)); }
+/// gamma - j + c > 0, i.e. j = floor(gamma) .. ceil(gamma + c) - 1 (gamma in (-1, 1)).
+int firstTracked(double gamma) { return static_cast<int>(std::floor(gamma)); }
+int trackedPairs(double gamma, double c) {
+    return static_cast<int>(std::ceil(gamma + c)) - firstTracked(gamma);
+}
 
 /// Arm of pair j (Eq. 13 l_i, MODEL-NOTES continuous physical arms): pair 1 at the pitch
 /// point at phase 0, each pair one base pitch behind the previous one.
@@ -45,13 +50,18 @@ void setArm(PairPiece& piece, const MeshGeometry& g, int j, double phaseStart) {
     piece.l1 = g.pb;
 }
 
-int pairSign(int j) { return j == 0 ? +1 : -1; }
+/// Sliding direction of pair j within [0, 1): the contact point's side of the pitch point C.
+/// Pair j passes C at phase 1 - j, an integer, so its side is the same for the whole period:
+/// before C (l < rho0, approach, +1) for j <= 0, after it (recess, -1) for j >= 1. This is
+/// sign(rho0 - l_j) at mid-period, l_j(1/2) = rho0 + p_b (j - 1/2).
+int pairSign(int j) { return j <= 0 ? +1 : -1; }
 
 /// Sign of pair j at phase p (p may be negative: an earlier period). Pair j passes the pitch
 /// point at phase 1 - j.
 int pairSignAt(int j, double p) { return p < 1.0 - j - kPhaseMerge ? +1 : -1; }
 
-/// Rectangular waveform: Eq. (5) generalised to Z = ceil(c) pairs (docs/model.md). Within every
+/// Rectangular waveform: Eq. (5) generalised to Z = ceil(c) pairs (docs/model.md), for entry
+/// phases gamma in (-1, 1): piece i of a segment is the pair j = i + floor(gamma). Within every
 /// contact interval (between an entry and an exit event) with n >= 2 pairs, the newest and the
 /// oldest pair exchange load linearly, newest (1 - alpha) S -> alpha S, oldest alpha S ->
 /// (1 - alpha) S, S = 2 / n; middle pairs (c > 2) carry 1 / n. For 1 < c < 2 this is the
@@ -62,6 +72,7 @@ MeshWaveform rectangular(const Params& p, const MeshGeometry& g) {
     const bool integerC = isInteger(p.c);
     const double c = integerC ? std::round(p.c) : p.c;
     w.pairCount = trackedPairs(p.gamma, c);
+    const int first = firstTracked(p.gamma);  // 0, or -1 for an approach longer than p_b
     // Contact-interval events (mod 1): entry at gamma, exit at frac(gamma + c).
     std::vector<double> events{fracPart(p.gamma)};
     if (!integerC) events.push_back(fracPart(p.gamma + c));
@@ -74,21 +85,25 @@ MeshWaveform rectangular(const Params& p, const MeshGeometry& g) {
         seg.phaseEnd = b[s + 1];
         seg.pairs.resize(static_cast<std::size_t>(w.pairCount));
         const double mid = 0.5 * (seg.phaseStart + seg.phaseEnd);
-        std::vector<int> contact;
-        for (int j = 0; j < w.pairCount; ++j) {
+        std::vector<int> contact;  // trailing indices, ascending (newest first)
+        for (int i = 0; i < w.pairCount; ++i) {
+            const int j = i + first;
             const double entry = p.gamma - j;
-            auto& piece = seg.pairs[static_cast<std::size_t>(j)];
+            auto& piece = seg.pairs[static_cast<std::size_t>(i)];
             piece.sign = pairSign(j);
             setArm(piece, g, j, seg.phaseStart);
             piece.inContact = mid >= entry && mid < entry + c;
             if (piece.inContact) contact.push_back(j);
         }
+        const auto pieceOf = [&](int j) -> PairPiece& {
+            return seg.pairs[static_cast<std::size_t>(j - first)];
+        };
         const int n = static_cast<int>(contact.size());
         if (n == 0) throw std::logic_error("mesh waveform: no tooth pair in contact");
         const double total = p.kMean * (1.0 + p.epsilon * (n - c));  // frictionless sum
 
         if (n == 1) {
-            auto& piece = seg.pairs[static_cast<std::size_t>(contact.front())];
+            auto& piece = pieceOf(contact.front());
             piece.k0 = total * (1.0 + piece.sign * p.beta);
             piece.k1 = 0.0;
             w.segments.push_back(std::move(seg));
@@ -113,15 +128,20 @@ MeshWaveform rectangular(const Params& p, const MeshGeometry& g) {
         const int jNew = contact.front();
         const int jOld = contact.back();
         const double share = 2.0 / n;
-        auto& pn = seg.pairs[static_cast<std::size_t>(jNew)];
-        auto& po = seg.pairs[static_cast<std::size_t>(jOld)];
+        auto& pn = pieceOf(jNew);
+        auto& po = pieceOf(jOld);
         if (p.form == BendingForm::Paper) {
             // Eq. (5): k_old from kappa2 to kappa3 and k_new from kappa3 to kappa2, with the
-            // bending factors of the interval start (for c < 2: new pair approach, old recess).
+            // bending factors of the new pair at the interval start and of the old pair at its
+            // end (the entering pair approaches, the leaving one recedes: Eq. 5's 1 + beta,
+            // 1 - beta). For gamma >= 0 the old pair never crosses the pitch point inside an
+            // interval, so this is its sign at the start as well; for gamma < 0 it crosses C
+            // at phase 0 inside [gamma, gamma + c - 1), and the end keeps the waveform
+            // continuous in gamma through 0 (docs/model.md).
             const double aNew = share * (1.0 - p.alpha) * total *
                                 (1.0 + pairSignAt(jNew, intervalStart) * p.beta);  // kappa3
             const double aOld = share * p.alpha * total *
-                                (1.0 + pairSignAt(jOld, intervalStart) * p.beta);  // kappa2
+                                (1.0 + pairSignAt(jOld, intervalEnd) * p.beta);  // kappa2
             const double swing = aOld - aNew;  // over the interval (Eq. 16 w, corrected)
             pn.k0 = aNew + swing * lambda0;
             pn.k1 = swing * dLambda;
@@ -138,7 +158,7 @@ MeshWaveform rectangular(const Params& p, const MeshGeometry& g) {
         }
         for (int j : contact) {
             if (j == jNew || j == jOld) continue;
-            auto& pm = seg.pairs[static_cast<std::size_t>(j)];
+            auto& pm = pieceOf(j);
             pm.k0 = total / n * (1.0 + pm.sign * p.beta);
             pm.k1 = 0.0;
         }
@@ -149,10 +169,11 @@ MeshWaveform rectangular(const Params& p, const MeshGeometry& g) {
 
 /// Tabulated frictionless per-pair stiffness; bending applied per pair (Eq. 4, first order).
 MeshWaveform tabulated(const StiffnessTable& t, double beta, const MeshGeometry& g) {
-    // Table pair 1 is trailing index j = 1 (recess), pair 2 is j = 0, pair 3 is j = 2.
-    static constexpr int kTableToTrailing[3] = {1, 0, 2};
+    // Column n is pair n + 1 (mesh_pairs.h): pair 1 is trailing index j = 1 (recess), pair 2
+    // is j = 0, pair 3 is j = 2; pieces are indexed by j (first = 0).
     MeshWaveform w;
     const int columns = static_cast<int>(t.stiffness.size());
+    const std::vector<int> tableToTrailing = detail::trailingIndicesByPairNumber(0, columns);
     w.pairCount = columns;
     for (std::size_t n = 0; n + 1 < t.phase.size(); ++n) {
         MeshSegment seg;
@@ -161,7 +182,7 @@ MeshWaveform tabulated(const StiffnessTable& t, double beta, const MeshGeometry&
         if (seg.length() <= kPhaseMerge) continue;
         seg.pairs.resize(static_cast<std::size_t>(columns));
         for (int col = 0; col < columns; ++col) {
-            const int j = kTableToTrailing[col];
+            const int j = tableToTrailing[static_cast<std::size_t>(col)];
             auto& piece = seg.pairs[static_cast<std::size_t>(j)];
             const double ka = t.stiffness[static_cast<std::size_t>(col)][n];
             const double kb = t.stiffness[static_cast<std::size_t>(col)][n + 1];
@@ -199,7 +220,7 @@ MeshGeometry meshGeometry(const Scene& scene) {
 MeshWaveform buildMeshWaveform(const Scene& scene) {
     const MeshGeometry g = meshGeometry(scene);
     const double beta = scene.effects.frictionBending ? scene.friction.beta : 0.0;
-    if (scene.effects.stiffnessVariation && scene.mesh.table) {
+    if (detail::usesStiffnessTable(scene)) {
         return tabulated(*scene.mesh.table, beta, g);
     }
     Params p{};

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "model/mesh_pairs.h"
 #include "strutt/model/mesh.h"
 
 namespace strutt {
@@ -51,6 +52,11 @@ StaticResult staticAnalysis(const Scene& scene, int samples) {
 
     StaticResult out;
     out.pairCount = bent.pairCount;
+    // Piece index of pairs 1 .. 4 (mesh_pairs.h); index pairCount (past the end): not tracked.
+    std::vector<int> piece =
+        detail::piecesByPairNumber(detail::firstTrailingIndex(scene), bent.pairCount);
+    if (piece.size() > 4) throw std::logic_error("staticAnalysis: more than 4 tooth pairs");
+    piece.resize(4, bent.pairCount);
     out.samples.reserve(static_cast<std::size_t>(samples));
     for (int i = 0; i < samples; ++i) {
         const double phase = static_cast<double>(i) / samples;
@@ -58,14 +64,19 @@ StaticResult staticAnalysis(const Scene& scene, int samples) {
         const MeshSample sf = sampleMesh(flat, g, mu, phase);
         StaticSample r;
         r.phase = phase;
-        // Output pair numbering (Fig. 2): pair 1 = trailing index 1, pair 2 = 0, pair 3 = 2.
-        auto at = [](const std::vector<double>& v, std::size_t j) { return j < v.size() ? v[j] : 0.0; };
+        // Output pair numbering (Fig. 2): pair 1 = trailing index 1, pair 2 = 0, pair 3 = 2, ...
+        auto at = [&](const std::vector<double>& v, int pair) {
+            const auto index = static_cast<std::size_t>(piece[static_cast<std::size_t>(pair - 1)]);
+            return index < v.size() ? v[index] : 0.0;
+        };
         r.k1 = at(sb.k, 1);
-        r.k2 = at(sb.k, 0);
-        r.k3 = at(sb.k, 2);
+        r.k2 = at(sb.k, 2);
+        r.k3 = at(sb.k, 3);
+        r.k4 = at(sb.k, 4);
         r.l1 = at(sb.l, 1);
-        r.l2 = at(sb.l, 0);
-        r.l3 = at(sb.l, 2);
+        r.l2 = at(sb.l, 2);
+        r.l3 = at(sb.l, 3);
+        r.l4 = at(sb.l, 4);
 
         const Resultant bentR = resultant(sb, T1, g.r1, mu);  // moment + bending
         const Resultant flatR = resultant(sf, T1, g.r1, mu);  // moment only

@@ -1,6 +1,8 @@
 // Contact states of the tooth pairs as intervals of the deflection (see contact_levels.h).
 #include "response/contact_levels.h"
 
+#include "model/mesh_pairs.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,10 +11,11 @@ namespace strutt::detail {
 
 ContactLevels::ContactLevels(const Scene& scene, int pairCount) : m_B(scene.load.backlash) {
     const auto& dev = scene.mesh.surfaceDeviation;
-    for (int j = 0; j < std::max(pairCount, 1); ++j) {
-        const auto n = static_cast<std::size_t>(pairNumber(j) - 1);
-        m_g.push_back(n < dev.size() ? dev[n] : 0.0);
-    }
+    const int count = std::max(pairCount, 1);
+    m_piece = piecesByPairNumber(firstTrailingIndex(scene), count);
+    m_g.assign(static_cast<std::size_t>(count), 0.0);
+    for (std::size_t n = 0; n < m_piece.size() && n < dev.size(); ++n)
+        m_g[static_cast<std::size_t>(m_piece[n])] = dev[n];
     for (double g : m_g) {
         m_levels.push_back(g);
         m_levels.push_back(g - m_B);
@@ -95,8 +98,8 @@ bool ContactLevels::loss(int iv, const MeshSegment& segment) const {
 std::vector<int> ContactLevels::contactVector(int iv, int outputPairs) const {
     std::vector<int> c;
     for (int p = 1; p <= outputPairs; ++p) {
-        const int j = trailingIndex(p);
-        c.push_back(j < pairCount() ? gamma(iv, j) : 1);
+        const auto n = static_cast<std::size_t>(p - 1);
+        c.push_back(n < m_piece.size() ? gamma(iv, m_piece[n]) : 1);
     }
     return c;
 }
@@ -108,9 +111,8 @@ int ContactLevels::appendEvents(double t, int a, int b, std::vector<ContactEvent
         return 1;
     }
     int added = 0;
-    for (int p = 1; p <= pairCount() + 1; ++p) {  // pair numbers in order (j = 0 is pair 2)
-        const int j = trailingIndex(p);
-        if (j >= pairCount()) continue;
+    for (int p = 1; p <= static_cast<int>(m_piece.size()); ++p) {  // pair numbers in order
+        const int j = m_piece[static_cast<std::size_t>(p - 1)];
         const int ga = gamma(a, j), gb = gamma(b, j);
         if (ga != gb) {
             out.push_back({t, ga, gb, p});

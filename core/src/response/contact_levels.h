@@ -18,26 +18,26 @@
 
 namespace strutt::detail {
 
-/// 1-based pair number in the stiffness-table numbering (Scene::mesh.surfaceDeviation) of the
-/// trailing index j of MeshSegment::pairs: j = 1 -> pair 1, j = 0 -> pair 2, j >= 2 -> pair j + 1.
-[[nodiscard]] constexpr int pairNumber(int j) { return j == 1 ? 1 : (j == 0 ? 2 : j + 1); }
-/// Inverse of pairNumber.
-[[nodiscard]] constexpr int trailingIndex(int pair) { return pair == 1 ? 1 : (pair == 2 ? 0 : pair - 1); }
+// Pairs are indexed as in MeshSegment::pairs (piece index j, 0 = newest); their 1-based pair
+// numbers, which Scene::mesh.surfaceDeviation uses, follow model/mesh_pairs.h: pair 1 is the pair
+// at the pitch point at phase 0, pair 2 the one a base pitch behind, then the pairs ahead, then
+// (gamma < 0) the one two base pitches behind.
 
 class ContactLevels {
 public:
-    /// g_j for the trailing indices j = 0 .. pairCount - 1 from scene.mesh.surfaceDeviation.
+    /// g_j for the piece indices j = 0 .. pairCount - 1 of buildMeshWaveform(scene) from
+    /// scene.mesh.surfaceDeviation.
     ContactLevels(const Scene& scene, int pairCount);
 
     [[nodiscard]] int intervals() const { return static_cast<int>(m_levels.size()) + 1; }
     /// Upper / lower end of interval iv (+-infinity at the ends).
     [[nodiscard]] double upper(int iv) const;
     [[nodiscard]] double lower(int iv) const;
-    /// Gamma (+1 drive, 0 gap, -1 back) of trailing pair j while delta is in interval iv.
+    /// Gamma (+1 drive, 0 gap, -1 back) of piece j while delta is in interval iv.
     [[nodiscard]] int gamma(int iv, int j) const;
     /// Offset o of the force k_j (delta - o) of pair j in interval iv (g_j or g_j - B; 0 in the gap).
     [[nodiscard]] double offset(int iv, int j) const;
-    /// Deviation g_j of trailing pair j.
+    /// Deviation g_j of piece j.
     [[nodiscard]] double deviation(int j) const { return m_g[static_cast<std::size_t>(j)]; }
     [[nodiscard]] double maxAbsDeviation() const;
     /// All g_j equal: one separation state shared by every pair (the paper's case g_j = 0).
@@ -59,7 +59,8 @@ public:
     int appendEvents(double t, int a, int b, std::vector<ContactEvent>& out) const;
 
 private:
-    std::vector<double> m_g;       // per trailing index
+    std::vector<double> m_g;       // per piece index
+    std::vector<int> m_piece;      // piece index of pair number n + 1
     std::vector<double> m_levels;  // distinct thresholds, descending
     double m_B = 0.0;
     bool m_shared = true;

@@ -14,10 +14,12 @@ namespace strutt {
 int trackedPairCount(const MeshParams& mesh) {
     if (mesh.table) return static_cast<int>(mesh.table->stiffness.size());
     const double c = mesh.contactRatio;
-    if (!(c >= 1.0 && c < 3.0 && mesh.gamma >= 0.0 && mesh.gamma < 1.0)) return 0;
-    // The same 1e-12 integer merge as the waveform's event phases (model/mesh.cpp).
+    if (!(c >= 1.0 && c < 3.0 && mesh.gamma > -1.0 && mesh.gamma < 1.0)) return 0;
+    // The same 1e-12 integer merge as the waveform's event phases (model/mesh.cpp): the pairs
+    // j = floor(gamma) .. ceil(gamma + c) - 1 (gamma < 0 adds the pair j = -1).
     const double cc = std::abs(c - std::round(c)) < 1e-12 ? std::round(c) : c;
-    return static_cast<int>(std::ceil(mesh.gamma + cc));
+    return static_cast<int>(std::ceil(mesh.gamma + cc)) -
+           static_cast<int>(std::floor(mesh.gamma));
 }
 
 double Scene::hillPeriod() const {
@@ -207,7 +209,8 @@ std::vector<FieldError> validate(const Scene& scene) {
     checker.check("mesh.epsilon", scene.mesh.epsilon, inclusive(0.0), inclusive(1.0));
     checker.check("mesh.contact_ratio", scene.mesh.contactRatio, inclusive(1.0), exclusive(3.0));
     checker.check("mesh.alpha", scene.mesh.alpha, inclusive(0.0), inclusive(1.0));
-    checker.check("mesh.gamma", scene.mesh.gamma, inclusive(0.0), exclusive(1.0));
+    // gamma < 0: an approach longer than one base pitch, 1 - gamma base pitches (docs/model.md).
+    checker.check("mesh.gamma", scene.mesh.gamma, exclusive(-1.0), exclusive(1.0));
     if (scene.mesh.table) checkTable(checker, *scene.mesh.table);
     checkSurfaceDeviation(checker, scene.mesh);
     checker.check("friction.mu", scene.friction.mu, inclusive(0.0), inclusive(1.0));

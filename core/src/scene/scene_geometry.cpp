@@ -18,24 +18,34 @@ std::vector<FieldError> convert(const std::vector<geometry::GeometryIssue>& issu
     return out;
 }
 
-/// The waveform's layout (pair 1 at the pitch point at phase 0, the approaching pair entering
-/// at gamma = 1 + A / p_b) needs 0 <= gamma, i.e. an approach no longer than one base pitch.
+/// The limits of the lumped model on a valid drawing. The rectangular waveform (ISO 6336)
+/// represents every entry phase gamma = 1 + A / p_b in (-1, 1): an approach longer than one
+/// base pitch (gamma < 0) adds the pair entering at gamma + 1 (docs/model.md, "Mesh waveform").
+/// The potential-energy table holds pairs 1-3 (model/mesh_pairs.h numbering), so it needs
+/// g_a <= p_b and g_f < 2 p_b.
 void checkRepresentable(const Scene& scene, const geometry::SpurPairGeometry& g,
                         std::vector<FieldError>& errors) {
     const double gamma = geometry::entryPhase(g);
-    if (gamma < 0.0)
-        errors.push_back({"geometry.addendum_coefficient",
-                          "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
-                              " mm is longer than one base pitch p_b = " +
-                              std::to_string(g.basePitch * 1e3) +
-                              " mm (entry phase gamma = " + std::to_string(gamma) +
-                              " < 0): not representable by the mesh waveform yet"});
     if (g.contactRatio >= 3.0)
         errors.push_back({"geometry.addendum_coefficient",
                           "contact ratio " + std::to_string(g.contactRatio) +
                               " is 3 or more: the model allows 1 <= c < 3"});
-    if (scene.geometry->stiffnessModel == StiffnessModel::PotentialEnergy &&
-        g.path.E >= 2.0 * g.basePitch)
+    else if (gamma <= -1.0)  // g_a >= 2 p_b needs c > 2 + g_f / p_b: caught above for real pairs
+        errors.push_back({"geometry.addendum_coefficient",
+                          "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
+                              " mm is two base pitches p_b = " + std::to_string(g.basePitch * 1e3) +
+                              " mm or longer: the model allows entry phases -1 < gamma < 1"});
+    if (scene.geometry->stiffnessModel != StiffnessModel::PotentialEnergy) return;
+    if (gamma < 0.0)
+        errors.push_back({"geometry.addendum_coefficient",
+                          "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
+                              " mm is longer than one base pitch p_b = " +
+                              std::to_string(g.basePitch * 1e3) + " mm (entry phase gamma = " +
+                              std::to_string(gamma) +
+                              " < 0): the potential-energy stiffness table holds pairs 1-3 "
+                              "only, allowed g_a <= p_b with geometry.stiffness_model "
+                              "potential-energy (iso6336 allows it)"});
+    if (g.path.E >= 2.0 * g.basePitch)
         errors.push_back({"geometry.addendum_coefficient",
                           "the recess path is two base pitches or longer: the stiffness table "
                           "holds three pairs"});

@@ -2,8 +2,12 @@
 // (bit-identically) and as the same pair entered by hand from the gear drawing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "strutt/floquet/floquet.h"
 #include "strutt/scene/scene_geometry.h"
@@ -49,6 +53,82 @@ TEST(FloquetGeometry, GeometrySceneEqualsLumpedAndHandEnteredScene) {
         for (std::size_t i = 0; i < rg.multipliers.size(); ++i) {
             EXPECT_EQ(rg.multipliers[i].value(), rl.multipliers[i].value()) << "bit-identical";
             EXPECT_NEAR(std::abs(rg.multipliers[i].value() - rh.multipliers[i].value()), 0.0, 1e-8);
+        }
+    }
+}
+
+/// Largest distance from a multiplier of a to the nearest one of b, relative to max(1, |.|).
+double multiplierDistance(const FloquetResult& a, const FloquetResult& b) {
+    double worst = 0.0;
+    for (const auto& ma : a.multipliers) {
+        double best = 1e300;
+        for (const auto& mb : b.multipliers)
+            best = std::min(best, std::abs(ma.value() - mb.value()) / std::max(1.0, std::abs(ma.value())));
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+TEST(FloquetGeometry, LongApproachGeometryEqualsLumpedAndHandEnteredScene) {
+    // Issue #12's trap: z 34/51, h_a* 1.3, x = 0, m 4.5 mm (the FZG body otherwise): the
+    // approach g_a = 1.111 p_b, so gamma = 1 - g_a / p_b < 0.
+    Scene s = presetScene("fzg-type-c");
+    for (const auto& [path, value] :
+         std::vector<std::pair<std::string, std::string>>{{"geometry.centre_distance", "null"},
+                                                          {"geometry.tip_diameter", "null"},
+                                                          {"geometry.teeth", "[34, 51]"},
+                                                          {"geometry.profile_shift", "[0, 0]"},
+                                                          {"geometry.addendum_coefficient", "1.3"},
+                                                          {"geometry.dedendum_coefficient", "1.55"}})
+        applyOverride(s, path, value);
+    ASSERT_TRUE(validate(s).empty()) << formatErrors(validate(s));
+    ASSERT_LT(s.mesh.gamma, 0.0);
+    const Scene lumped = sceneFromJsonText(sceneToJsonText(lumpedScene(s)));
+    // c and gamma by hand from the drawing (textbook involute formulas, x = 0: a = a_d,
+    // alpha_w = alpha, r_a = m (z / 2 + 1.3)); the stiffness values are the derived ones.
+    Scene hand = lumped;
+    const double alpha = 20 * kDeg, m = 4.5e-3;
+    const double rb1 = 0.5 * m * 34 * std::cos(alpha), rb2 = 0.5 * m * 51 * std::cos(alpha);
+    const double ra1 = m * (17 + 1.3), ra2 = m * (25.5 + 1.3);
+    const double pb = std::numbers::pi * m * std::cos(alpha);
+    const double ga = std::sqrt(ra2 * ra2 - rb2 * rb2) - rb2 * std::tan(alpha);
+    const double gf = std::sqrt(ra1 * ra1 - rb1 * rb1) - rb1 * std::tan(alpha);
+    hand.mesh.contactRatio = (ga + gf) / pb;
+    hand.mesh.gamma = 1.0 - ga / pb;
+    EXPECT_NEAR(hand.mesh.gamma, lumped.mesh.gamma, 1e-12);
+    FloquetSettings st;
+    st.tol = 1e-12;
+    for (double fm : {1500.0, 4200.0}) {
+        const auto rg = computeFloquet(s, fm, st);
+        const auto rl = computeFloquet(lumped, fm, st);
+        const auto rh = computeFloquet(hand, fm, st);
+        ASSERT_EQ(rg.status, Status::Ok) << rg.message;
+        ASSERT_EQ(rg.multipliers.size(), rl.multipliers.size());
+        for (std::size_t i = 0; i < rg.multipliers.size(); ++i)
+            EXPECT_EQ(rg.multipliers[i].value(), rl.multipliers[i].value()) << "bit-identical";
+        EXPECT_LT(multiplierDistance(rg, rh), 1e-8) << fm;
+    }
+}
+
+TEST(FloquetGeometry, MultipliersAreContinuousInGammaThroughZero) {
+    // The pair j = -1 of gamma -> 0- enters at phase 1-: the waveform, hence the monodromy,
+    // tends to that of gamma = 0 (both bending forms; the presets' beta = 0.05, mu = 0.1).
+    for (auto form : {BendingForm::Paper, BendingForm::PerPair}) {
+        for (double c : {1.5, 2.4}) {
+            Scene a = presetScene("liu-parker-sec5");
+            a.mesh.bendingForm = form;
+            a.mesh.contactRatio = c;
+            Scene b = a;
+            a.mesh.gamma = -1e-9;
+            b.mesh.gamma = 0.0;
+            FloquetSettings st;
+            st.tol = 1e-12;
+            for (double fm : {2.0, 3.3}) {
+                const auto ra = computeFloquet(a, fm, st), rb = computeFloquet(b, fm, st);
+                ASSERT_EQ(ra.multipliers.size(), rb.multipliers.size());
+                EXPECT_LT(multiplierDistance(ra, rb), 1e-6) << c << " " << fm;
+                EXPECT_LT(multiplierDistance(rb, ra), 1e-6) << c << " " << fm;
+            }
         }
     }
 }

@@ -13,6 +13,18 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 Scene fzg() { return presetScene("fzg-type-c"); }
 
+/// The trap of issue #12: z 34/51, h_a* 1.3, no shift: the approach is longer than p_b.
+Scene longApproach() {
+    Scene t = fzg();
+    applyOverride(t, "geometry.centre_distance", "null");
+    applyOverride(t, "geometry.tip_diameter", "null");
+    applyOverride(t, "geometry.teeth", "[34, 51]");
+    applyOverride(t, "geometry.profile_shift", "[0, 0]");
+    applyOverride(t, "geometry.addendum_coefficient", "1.3");
+    applyOverride(t, "geometry.dedendum_coefficient", "1.55");
+    return t;
+}
+
 bool hasError(const std::vector<FieldError>& errors, const std::string& path, const std::string& text) {
     for (const auto& e : errors)
         if (e.path == path && e.message.find(text) != std::string::npos) return true;
@@ -47,9 +59,9 @@ TEST(SceneGeometry, FzgPresetDerivesTheLumpedValues) {
 }
 
 TEST(SceneGeometry, LumpedSceneRoundTripsBitIdentically) {
-    for (const char* name : {"fzg-type-c", "nasa-glenn-spur"}) {
+    for (const char* name : {"fzg-type-c", "nasa-glenn-spur", "z 34/51, h_a* 1.3"}) {
         SCOPED_TRACE(name);
-        const Scene s = presetScene(name);
+        const Scene s = name[0] == 'z' ? longApproach() : presetScene(name);
         const Scene lumped = lumpedScene(s);
         EXPECT_FALSE(lumped.geometry.has_value());
         const Scene back = sceneFromJsonText(sceneToJsonText(lumped));
@@ -163,19 +175,33 @@ TEST(SceneGeometry, BadGeometryIsReportedByValidate) {
     applyOverride(s, "geometry.tip_diameter", "null");
     applyOverride(s, "geometry.profile_shift.1", "-0.3");
     EXPECT_TRUE(hasError(validate(s), "geometry.profile_shift.1", "undercut"));
-    // The trap of the issue: z 34/51, h_a* 1.3, no shift: the approach is longer than p_b.
+}
+
+TEST(SceneGeometry, ApproachLongerThanOneBasePitchIsRepresented) {
     // By hand (m = 1): g_a = sqrt(26.8^2 - 23.963^2) - 23.963 tan 20 deg = 12.001 - 8.722
-    // = 3.279, p_b = pi cos 20 deg = 2.952, g_a / p_b = 1.111 (the issue quotes 1.2).
-    Scene t = fzg();
-    applyOverride(t, "geometry.centre_distance", "null");
-    applyOverride(t, "geometry.tip_diameter", "null");
-    applyOverride(t, "geometry.teeth", "[34, 51]");
-    applyOverride(t, "geometry.profile_shift", "[0, 0]");
-    applyOverride(t, "geometry.addendum_coefficient", "1.3");
-    applyOverride(t, "geometry.dedendum_coefficient", "1.55");
+    // = 3.279, p_b = pi cos 20 deg = 2.952, g_a / p_b = 1.111 (the issue quotes 1.2); g_f =
+    // sqrt(18.3^2 - 15.976^2) - 15.976 tan 20 deg = 8.926 - 5.815 = 3.111, g_f / p_b = 1.054.
+    const Scene t = longApproach();
     const auto g = geometry::spurGeometry(t.geometry->design);
     EXPECT_NEAR(-g.path.A / g.basePitch, 1.111, 0.001);
-    EXPECT_TRUE(hasError(validate(t), "geometry.addendum_coefficient", "longer than one base pitch"));
+    EXPECT_NEAR(g.path.E / g.basePitch, 1.054, 0.001);
+    // The ISO 6336 (rectangular) path accepts it: gamma = 1 - g_a / p_b < 0, c = 2.166, and
+    // the waveform tracks the pairs j = -1 .. 2 (ceil(gamma + c) - floor(gamma) = 3 + 1).
+    ASSERT_TRUE(validate(t).empty()) << formatErrors(validate(t));
+    EXPECT_NEAR(t.mesh.gamma, 1.0 + g.path.A / g.basePitch, 1e-15);
+    EXPECT_NEAR(t.mesh.gamma, -0.111, 0.001);
+    EXPECT_NEAR(t.mesh.contactRatio, 2.166, 0.001);
+    EXPECT_EQ(trackedPairCount(t.mesh), 4);
+    // Four surface deviations fit, a fifth names the limit.
+    Scene dev = t;
+    applyOverride(dev, "mesh.surface_deviation", "[0, 1e-6, 0, 2e-6]");
+    EXPECT_TRUE(validate(dev).empty()) << formatErrors(validate(dev));
+    applyOverride(dev, "mesh.surface_deviation", "[0, 1e-6, 0, 2e-6, 0]");
+    EXPECT_TRUE(hasError(validate(dev), "mesh.surface_deviation", "allowed at most 4 entries"));
+    // The potential-energy table holds pairs 1-3 only: refused, naming the field and limit.
+    Scene pe = t;
+    applyOverride(pe, "geometry.stiffness_model", "potential-energy");
+    EXPECT_TRUE(hasError(validate(pe), "geometry.addendum_coefficient", "allowed g_a <= p_b"));
 }
 
 }  // namespace

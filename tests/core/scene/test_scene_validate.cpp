@@ -66,7 +66,8 @@ std::vector<RangeCase> gearRangeCases() {
     cases.push_back({"mesh.epsilon", {"-0.001", "1.001"}, {"0", "1"}});
     cases.push_back({"mesh.contact_ratio", {"0.999", "3", "3.5"}, {"1", "2.999"}});
     cases.push_back({"mesh.alpha", {"-0.01", "1.01"}, {"0", "1"}});
-    cases.push_back({"mesh.gamma", {"-0.01", "1"}, {"0", "0.999"}});
+    // gamma < 0: an approach longer than one base pitch (docs/model.md, "Mesh waveform").
+    cases.push_back({"mesh.gamma", {"-1", "-1.01", "1"}, {"-0.999", "-0.01", "0", "0.999"}});
     cases.push_back({"friction.mu", {"-0.01", "1.01"}, {"0", "1"}});
     cases.push_back({"friction.beta", {"-0.01", "1"}, {"0", "0.999"}});
     cases.push_back({"damping.zeta", {"-0.01", "1"}, {"0", "0.999"}});
@@ -319,6 +320,14 @@ TEST(SceneValidate, SurfaceDeviationHasAtMostOneEntryPerTrackedPair) {
     EXPECT_EQ(validate(deviationScene(2.5, 0.4, {1, 2, 3, 4})).size(), 1u);  // 3 pairs
     EXPECT_EQ(validate(deviationScene(2.0, 0.0, {1, 2, 3})).size(), 1u);     // integer c: 2
     EXPECT_TRUE(validate(deviationScene(2.0, 0.0, {1, 2})).empty());
+    // gamma < 0 adds the pair j = -1: ceil(gamma + c) - floor(gamma) pairs.
+    EXPECT_TRUE(validate(deviationScene(1.6, -0.2, {1, 2, 3})).empty());
+    errors = validate(deviationScene(1.6, -0.2, {1, 2, 3, 4}));
+    ASSERT_EQ(errors.size(), 1u) << formatErrors(errors);
+    EXPECT_EQ(errors[0].message,
+              "mesh.surface_deviation has 4 entries; the waveform tracks 3 tooth pairs for "
+              "c = 1.6, gamma = -0.2: allowed at most 3 entries");
+    EXPECT_TRUE(validate(deviationScene(2.4, -0.2, {1, 2, 3, 4})).empty());
 
     // A stiffness table: its pair columns, whatever c and gamma say.
     Scene table = deviationScene(1.6, 0.28, {0.0, 1e-6, 2e-6});
@@ -348,12 +357,13 @@ TEST(SceneValidate, SurfaceDeviationHasAtMostOneEntryPerTrackedPair) {
 
 TEST(SceneValidate, TrackedPairCountIsThePairCountOfTheWaveform) {
     for (const double c : {1.0, 1.4, 1.6, 1.999, 2.0, 2.5, 2.999}) {
-        for (const double gamma : {0.0, 0.28, 0.5, 0.9}) {
+        for (const double gamma : {-0.7, -0.2, -1e-9, 0.0, 0.28, 0.5, 0.9}) {
             SCOPED_TRACE("c = " + std::to_string(c) + ", gamma = " + std::to_string(gamma));
             Scene scene = deviationScene(c, gamma, {});
             ASSERT_TRUE(validate(scene).empty());
             EXPECT_EQ(trackedPairCount(scene.mesh), buildMeshWaveform(scene).pairCount);
-            EXPECT_EQ(trackedPairCount(scene.mesh), static_cast<int>(std::ceil(gamma + c)));
+            EXPECT_EQ(trackedPairCount(scene.mesh),
+                      static_cast<int>(std::ceil(gamma + c)) - (gamma < 0.0 ? -1 : 0));
         }
     }
     Scene scene = gearScene();

@@ -2,13 +2,13 @@
 // Per-tooth-pair mesh stiffness, moment arms and sliding directions over one mesh period
 // (Liu & Parker Eqs. 4-5, 13, 15-17 as corrected in MODEL-NOTES.md).
 //
-// Mesh phase p = t / T in [0, 1). Tooth pairs are indexed by how many base pitches they
-// trail the pair that enters at phase gamma: pair j entered contact at phase gamma - j and
-// stays in contact for c mesh periods. Pair j = 1 sits at the pitch point at p = 0 and is in
-// recess for the whole period (sgn v = -1); pair j = 0 enters at gamma in approach
-// (sgn v = +1). So the friction reversal at the pitch point falls on the period boundary,
-// and within a period there are at most three events: 0 (pitch point), gamma (entry) and
-// frac(gamma + c) (exit). For c < 2 and gamma + c < 2 this is the paper's Fig. 2 layout:
+// Mesh phase p = t / T in [0, 1). Pair j entered contact at phase gamma - j, gamma in (-1, 1),
+// and stays c periods; pair j passes the pitch point C at phase 1 - j (j = 1 at p = 0), so its
+// side of C is fixed per period: approach (sgn v = +1) for j <= 0, recess (-1) for j >= 1.
+// pairs[i] is j = i + floor(gamma): gamma < 0 (an approach longer than a base pitch) adds the
+// pair j = -1 entering at gamma + 1 (model/mesh_pairs.h maps the 1-based pair numbers). Within
+// a period there are at most three events: 0 (pitch point), gamma (entry) and
+// frac(gamma + c) (exit). For c < 2, 0 <= gamma and gamma + c < 2 this is the paper's Fig. 2:
 // segment 1 [0, gamma) single contact, segment 2 [gamma, c - 1 + gamma) double, segment 3
 // single.
 
@@ -51,7 +51,7 @@ struct PairPiece {
 struct MeshSegment {
     double phaseStart = 0.0;
     double phaseEnd = 0.0;
-    std::vector<PairPiece> pairs;  ///< index = trailing count j (0 = newest)
+    std::vector<PairPiece> pairs;  ///< index = j - floor(gamma) (0 = newest)
     [[nodiscard]] double length() const { return phaseEnd - phaseStart; }
 };
 
@@ -65,7 +65,7 @@ struct MeshPolynomials {
 
 struct MeshWaveform {
     std::vector<MeshSegment> segments;  ///< contiguous, covering [0, 1), none of zero length
-    int pairCount = 0;                  ///< Z = ceil(c) + 1 tracked pairs (some idle)
+    int pairCount = 0;  ///< ceil(gamma + c) - floor(gamma) tracked pairs (some idle)
 };
 
 /// Builds the waveform for the scene's effects: epsilon is used only when

@@ -12,12 +12,14 @@ namespace strutt {
 
 struct StaticSample {
     double phase = 0.0;
-    /// Per-pair stiffness with friction bending (Eq. 5), pair 1 = the pair at the pitch point
-    /// at phase 0 (recess, trailing index 1), pair 2 = the next pair (approach, index 0),
-    /// pair 3 (c > 2 only, index 2). 0 when out of contact.
-    double k1 = 0.0, k2 = 0.0, k3 = 0.0;
+    /// Per-pair stiffness with friction bending (Eq. 5) in the pair numbering of docs/model.md
+    /// ("Tooth surface deviation"): pair 1 = the pair at the pitch point at phase 0 (recess,
+    /// trailing index 1), pair 2 = the next pair (approach, index 0), then the pairs one and two
+    /// base pitches ahead of pair 1 (indices 2, 3), then, for gamma < 0, the pair two base
+    /// pitches behind pair 1 (index -1); 0 for pairs out of contact or not tracked.
+    double k1 = 0.0, k2 = 0.0, k3 = 0.0, k4 = 0.0;
     /// Friction arms l_i (meaningful where the pair is in contact).
-    double l1 = 0.0, l2 = 0.0, l3 = 0.0;
+    double l1 = 0.0, l2 = 0.0, l3 = 0.0, l4 = 0.0;
     double N1 = 0.0;                 ///< resultant normal force, Eq. (2), with bending shares
     double f1 = 0.0;                 ///< resultant friction force, Eq. (2)
     double W0 = 0.0;                 ///< frictionless deflection T1 / (r1 k~_m)
@@ -27,7 +29,7 @@ struct StaticSample {
 
 struct StaticResult {
     std::vector<StaticSample> samples;  ///< phases i / n, i = 0..n-1 (right-hand values at jumps)
-    int pairCount = 0;
+    int pairCount = 0;  ///< tracked pairs (at most 4): k1 .. k_pairCount are meaningful
 };
 
 /// Precondition: a valid gear-pair scene, samples >= 1. Throws std::invalid_argument otherwise.

@@ -54,13 +54,13 @@ struct MeshParams {
     double epsilon = 0.0;       ///< peak-to-peak / mean stiffness
     double contactRatio = 1.5;  ///< c, 1 <= c < 3
     double alpha = 0.6;         ///< load share of the leaving pair when double contact starts
-    double gamma = 0.28;        ///< phase at which the next pair enters contact
+    double gamma = 0.28;        ///< entry phase of pair 2, -1 < gamma < 1 (< 0: approach > p_b)
     BendingForm bendingForm = BendingForm::Paper;
     std::optional<StiffnessTable> table;  ///< replaces the rectangular waveform when set
     /// Tooth surface deviation g_i of Eq. (13), one constant per tooth pair, in length units (m
     /// for SI). Entry n is pair n + 1 in the stiffness-table numbering: pair 1 is at the pitch
-    /// point at phase 0 (recess), pair 2 the approaching one a base pitch behind, pair 3 (and 4)
-    /// one (two) base pitches ahead of pair 1. Pair i touches on the drive side when
+    /// point at phase 0 (recess), pair 2 the approaching one a base pitch behind, then the pairs
+    /// ahead of pair 1, then (gamma < 0) the one two behind (docs/model.md). Pair i touches when
     /// delta > g_i and on the back side when delta < g_i - B, so g_i > 0 is material removed.
     /// Missing entries are 0; empty (the paper's study) means all g_i = 0. JSON
     /// mesh.surface_deviation. Used by the transient response and the sweeps (both models: the
@@ -172,9 +172,9 @@ struct FieldError {
 
 /// Tooth pairs a scene's mesh tracks, i.e. the entries mesh.surfaceDeviation may have: the
 /// columns of the stiffness table when one is set (whether or not effects.stiffnessVariation
-/// uses it), else ceil(gamma + c) of the rectangular waveform (c within 1e-12 of an integer
-/// counts as that integer). 0 when the rectangular waveform is undefined (c outside [1, 3) or
-/// gamma outside [0, 1), e.g. NaN).
+/// uses it), else ceil(gamma + c) - floor(gamma) of the rectangular waveform (c within 1e-12 of
+/// an integer counts as that integer). 0 when the rectangular waveform is undefined (c outside
+/// [1, 3) or gamma outside (-1, 1), e.g. NaN).
 [[nodiscard]] int trackedPairCount(const MeshParams& mesh);
 
 /// Human-readable multi-line summary of validate() errors.
