@@ -81,9 +81,23 @@ TEST(CliGeometry, BadInputExitsTwoNamingTheField) {
     EXPECT_NE(r.err.find("no \"geometry\" object"), std::string::npos) << r.err;
 }
 
+/// Issue #12's trap on the FZG body: z 34/51, h_a* 1.3, no shift (approach 1.111 p_b).
+const std::vector<std::string> kLongApproach = {
+    "--set", "geometry.centre_distance=null",  "--set", "geometry.tip_diameter=null",
+    "--set", "geometry.teeth=[34, 51]",        "--set", "geometry.profile_shift=[0, 0]",
+    "--set", "geometry.addendum_coefficient=1.3", "--set", "geometry.dedendum_coefficient=1.55"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+    args.insert(args.end(), more.begin(), more.end());
+    return args;
+}
+
 TEST(CliGeometry, ShowLumpedComputesBitIdentically) {
-    for (const char* preset : {"fzg-type-c", "nasa-glenn-spur"}) {
-        const CliResult lumped = runCli({"show", "--lumped", "--preset", preset});
+    for (const char* preset : {"fzg-type-c", "nasa-glenn-spur", "long-approach"}) {
+        const bool longApproach = std::string(preset) == "long-approach";
+        const std::vector<std::string> sets = longApproach ? kLongApproach : std::vector<std::string>{};
+        if (longApproach) preset = "fzg-type-c";
+        const CliResult lumped = runCli(with({"show", "--lumped", "--preset", preset}, sets));
         ASSERT_EQ(lumped.exitCode, 0) << lumped.err;
         const json j = json::parse(lumped.out);
         EXPECT_FALSE(j.contains("geometry"));
@@ -92,7 +106,8 @@ TEST(CliGeometry, ShowLumpedComputesBitIdentically) {
         TempDir dir;
         const auto file = dir.path() / "lumped.json";
         writeFile(file, lumped.out);
-        const CliResult a = runCli({"floquet", "--preset", preset, "--fm", "2500"});
+        if (longApproach) EXPECT_LT(j["mesh"]["gamma"].get<double>(), 0.0);
+        const CliResult a = runCli(with({"floquet", "--preset", preset, "--fm", "2500"}, sets));
         const CliResult b = runCli({"floquet", "--scene", file.string(), "--fm", "2500"});
         ASSERT_EQ(a.exitCode, 0) << a.err;
         ASSERT_EQ(b.exitCode, 0) << b.err;
@@ -105,6 +120,33 @@ TEST(CliGeometry, ShowLumpedComputesBitIdentically) {
     const json shown = runOk({"show", "--preset", "fzg-type-c"});
     EXPECT_TRUE(shown.contains("geometry"));
     EXPECT_FALSE(shown["pinion"].contains("base_radius"));
+}
+
+TEST(CliGeometry, ApproachLongerThanOneBasePitch) {
+    // geometry reports gamma = 1 - g_a / p_b < 0 and floquet runs on it (ISO 6336 waveform).
+    const json g = runOk(with({"geometry", "--preset", "fzg-type-c"}, kLongApproach));
+    const double pb = g["base_pitch"].get<double>();
+    EXPECT_NEAR(-g["path"]["A"].get<double>() / pb, 1.111, 0.001);
+    EXPECT_NEAR(g["mesh"]["gamma"].get<double>(), 1.0 + g["path"]["A"].get<double>() / pb, 1e-15);
+    EXPECT_LT(g["mesh"]["gamma"].get<double>(), 0.0);
+    const json f = runOk(with({"floquet", "--preset", "fzg-type-c", "--fm", "3000"}, kLongApproach));
+    EXPECT_EQ(f["status"], "ok");
+    // The potential-energy table cannot hold the extra pair: exit 2 naming field and limit.
+    const CliResult pe = runCli(with({"geometry", "--preset", "fzg-type-c", "--set",
+                                      "geometry.stiffness_model=potential-energy"},
+                                     kLongApproach));
+    EXPECT_EQ(pe.exitCode, 2) << pe.err;
+    EXPECT_NE(pe.err.find("geometry.addendum_coefficient"), std::string::npos) << pe.err;
+    EXPECT_NE(pe.err.find("allowed g_a <= p_b"), std::string::npos) << pe.err;
+    // A lumped scene takes -1 < gamma < 1.
+    const json ok = runOk({"floquet", "--preset", "liu-parker-sec5", "--fm", "3", "--set", "mesh.gamma=-0.5"});
+    EXPECT_EQ(ok["status"], "ok");
+    for (const char* bad : {"mesh.gamma=-1", "mesh.gamma=1"}) {
+        const CliResult r = runCli({"floquet", "--preset", "liu-parker-sec5", "--fm", "3", "--set", bad});
+        EXPECT_EQ(r.exitCode, 2) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("mesh.gamma"), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("allowed -1 < gamma < 1"), std::string::npos) << r.err;
+    }
 }
 
 TEST(CliGeometry, ChartOverProfileShift) {

@@ -2,6 +2,8 @@
 // docs/model.md, "From a gear drawing to the lumped model", gives every equation's source.
 #include "strutt/scene/scene_geometry.h"
 
+#include "scene/scene_io_detail.h"
+
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -26,19 +28,23 @@ std::vector<FieldError> convert(const std::vector<geometry::GeometryIssue>& issu
 void checkRepresentable(const Scene& scene, const geometry::SpurPairGeometry& g,
                         std::vector<FieldError>& errors) {
     const double gamma = geometry::entryPhase(g);
+    // The field and its value first, as every validate() message (the CLI prints messages only).
+    const std::string field = "geometry.addendum_coefficient = " +
+                              sceneio::formatNumber(scene.geometry->design.addendumCoefficient) +
+                              ": ";
     if (g.contactRatio >= 3.0)
         errors.push_back({"geometry.addendum_coefficient",
-                          "contact ratio " + std::to_string(g.contactRatio) +
+                          field + "contact ratio " + std::to_string(g.contactRatio) +
                               " is 3 or more: the model allows 1 <= c < 3"});
-    else if (gamma <= -1.0)  // g_a >= 2 p_b needs c > 2 + g_f / p_b: caught above for real pairs
+    else if (gamma <= -1.0)  // g_a >= 2 p_b (then c > 2 + g_f / p_b)
         errors.push_back({"geometry.addendum_coefficient",
-                          "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
+                          field + "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
                               " mm is two base pitches p_b = " + std::to_string(g.basePitch * 1e3) +
                               " mm or longer: the model allows entry phases -1 < gamma < 1"});
     if (scene.geometry->stiffnessModel != StiffnessModel::PotentialEnergy) return;
     if (gamma < 0.0)
         errors.push_back({"geometry.addendum_coefficient",
-                          "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
+                          field + "the approach path g_a = " + std::to_string(-g.path.A * 1e3) +
                               " mm is longer than one base pitch p_b = " +
                               std::to_string(g.basePitch * 1e3) + " mm (entry phase gamma = " +
                               std::to_string(gamma) +
@@ -47,8 +53,9 @@ void checkRepresentable(const Scene& scene, const geometry::SpurPairGeometry& g,
                               "potential-energy (iso6336 allows it)"});
     if (g.path.E >= 2.0 * g.basePitch)
         errors.push_back({"geometry.addendum_coefficient",
-                          "the recess path is two base pitches or longer: the stiffness table "
-                          "holds three pairs"});
+                          field +
+                              "the recess path is two base pitches or longer: the stiffness "
+                              "table holds three pairs, allowed g_f < 2 p_b"});
 }
 
 std::optional<double> loadPerWidth(const Scene& scene, const geometry::SpurPairGeometry& g) {
