@@ -127,6 +127,42 @@ TEST(MeshLongApproach, ContinuousInGammaThroughZero) {
     }
 }
 
+TEST(MeshLongApproach, EveryPairIsContinuousAcrossThePeriodBoundary) {
+    // Piece i at phase 1- is the physical pair of piece i + 1 at phase 0+ (one base pitch on).
+    // Only the pair passing C (j = 0 at 1-, j = 1 at 0+) may jump, from approach to recess,
+    // k (1 + beta) -> k (1 - beta) (the friction reversal of Fig. 3): always in the per-pair
+    // form; in the paper form only when it is a single or a middle pair (both forms take the
+    // instantaneous sign there), never as the newest or oldest pair of a load exchange, whose
+    // factors the paper form fixes per contact interval.
+    for (double gamma : {-0.7, -0.2, -0.05, 0.3}) {
+        for (double c : {1.3, 1.9, 2.4}) {
+            for (auto form : {BendingForm::Paper, BendingForm::PerPair}) {
+                const Scene s = withMesh(gamma, c, form);
+                const MeshGeometry g = meshGeometry(s);
+                const MeshWaveform w = buildMeshWaveform(s);
+                const double beta = s.friction.beta, kb = s.mesh.kMean;
+                const auto& last = w.segments.back();
+                const MeshSample a = sampleMesh(w, g, 0.1, 0.0);
+                std::vector<std::size_t> inContact;
+                for (std::size_t i = 0; i < last.pairs.size(); ++i)
+                    if (last.pairs[i].inContact) inContact.push_back(i);
+                for (std::size_t i = 0; i + 1 < last.pairs.size(); ++i) {
+                    const PairPiece& p = last.pairs[i];
+                    const double end = p.inContact ? p.k0 + p.k1 * last.length() : 0.0;
+                    const int j = static_cast<int>(i) + static_cast<int>(std::floor(gamma));
+                    const bool exchanging = inContact.size() >= 2 &&
+                                            (i == inContact.front() || i == inContact.back());
+                    const bool switches = form == BendingForm::PerPair || !exchanging;
+                    const double jump =
+                        j == 0 && end > 0.0 && switches ? (1.0 - beta) / (1.0 + beta) : 1.0;
+                    EXPECT_NEAR(a.k[i + 1], end * jump, 1e-9 * kb)
+                        << "gamma " << gamma << " c " << c << " piece " << i;
+                }
+            }
+        }
+    }
+}
+
 TEST(MeshLongApproach, PairNumbersOfThePieces) {
     // docs/model.md "Tooth surface deviation": pair 1 = j = 1, pair 2 = j = 0, then j = 2, 3,
     // then j = -1; piece i is j = i + floor(gamma).
