@@ -60,6 +60,40 @@ int colourDistance(const QColor& a, const QColor& b) {
            std::abs(a.blue() - b.blue());
 }
 
+TEST(MeshCharts, AllFourPairsOfALongApproachAreDrawn) {
+    // gamma < 0 (approach longer than one base pitch), c = 2.4: pairs j = -1 .. 2, numbered
+    // 4, 2, 1, 3 (docs/model.md). Every pair has its curve, and k_m is the sum of all four.
+    Scene scene = presetScene("liu-parker-sec5");
+    scene.mesh.gamma = -0.2;
+    scene.mesh.contactRatio = 2.4;
+    MeshView view;
+    view.setScene(scene);
+    ASSERT_TRUE(view.hasExportableResult()) << view.message().toStdString();
+    const StaticResult direct = staticAnalysis(scene, MeshView::kDefaultSamples);
+    ASSERT_EQ(direct.pairCount, 4);
+    auto stiffness = view.buildChart(MeshView::Stiffness);
+    stiffness->resize(450, 300);
+    const auto k = curves(*stiffness);
+    ASSERT_EQ(k.size(), 5u);  // k1 .. k4, k_m
+    int pair4InContact = 0;
+    for (std::size_t i = 0; i < direct.samples.size(); ++i) {
+        const auto& s = direct.samples[i];
+        const int n = static_cast<int>(i);
+        if (s.k4 > 0) {
+            EXPECT_EQ(k[3]->at(n).y(), s.k4) << i;
+            ++pair4InContact;
+        } else {
+            EXPECT_TRUE(std::isnan(k[3]->at(n).y())) << i;
+        }
+        EXPECT_EQ(k[4]->at(n).y(), s.k1 + s.k2 + s.k3 + s.k4) << i;
+    }
+    EXPECT_EQ(pair4InContact, 100);  // pair 4 enters at gamma + 1 = 0.8: 100 of 500 samples
+    EXPECT_TRUE(view.csvText().startsWith(
+        QStringLiteral("phase,k1,k2,k3,k4,l1,l2,l3,l4,dW_friction,dW_no_bending\n")));
+    render(*stiffness, QSize(450, 300))
+        .save(QStringLiteral(STRUTT_TEST_OUTPUT_DIR "/mesh-chart-stiffness-long-approach.png"));
+}
+
 TEST(MeshCharts, CurvesHoldTheCoreSamplesAndTheBarsSitOnTheMapping) {
     const Scene scene = presetScene("liu-parker-sec5");  // dimensionless: no unit scaling
     MeshView view;

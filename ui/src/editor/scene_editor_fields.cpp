@@ -261,7 +261,8 @@ void SceneEditor::buildFields() {
         QString(), false);
     add(QStringLiteral("mesh.gamma"), kMesh, tr("Entry phase \u03b3"),
         tr("\u03b3 \u2014 mesh phase at which the next pair enters contact (Fig. 2, Eq. 5); "
-           "allowed 0 \u2264 \u03b3 < 1"),
+           "allowed \u22121 < \u03b3 < 1 (\u03b3 < 0: an approach longer than one base "
+           "pitch)"),
         QString(), false);
     add(QStringLiteral("pressure_angle_deg"), kMesh, tr("Pressure angle \u03c6"),
         tr("\u03c6 \u2014 pressure angle: length of the line of action and the friction "

@@ -205,9 +205,9 @@ void MeshView::paintExport(QPainter& painter, const QRectF& target) const {
 
 std::unique_ptr<PlotChart> MeshView::stiffnessChart() const {
     const auto& samples = m_static->samples;
-    const int pairs = m_static->pairCount;
+    const int pairs = std::min(m_static->pairCount, 4);  // k1 .. k4 (StaticSample)
     double maxK = 0;
-    for (const auto& s : samples) maxK = std::max({maxK, s.k1 + s.k2 + s.k3});
+    for (const auto& s : samples) maxK = std::max({maxK, s.k1 + s.k2 + s.k3 + s.k4});
     const auto u = isSi(m_scene) ? detail::unitScale(maxK) : detail::UnitScale{};
     QVector<double> phase;
     QVector<QVector<double>> k(pairs);
@@ -215,9 +215,9 @@ std::unique_ptr<PlotChart> MeshView::stiffnessChart() const {
     Extent ey;
     for (const auto& s : samples) {
         phase.push_back(s.phase);
-        const double ks[3] = {s.k1, s.k2, s.k3};
+        const double ks[4] = {s.k1, s.k2, s.k3, s.k4};
         for (int i = 0; i < pairs; ++i) k[i].push_back(ks[i] > 0 ? ks[i] / u.factor : kNaN);
-        km.push_back((s.k1 + s.k2 + s.k3) / u.factor);
+        km.push_back((s.k1 + s.k2 + s.k3 + s.k4) / u.factor);
         ey.add(km.back());
     }
     ey.add(0.0);
@@ -242,16 +242,17 @@ std::unique_ptr<PlotChart> MeshView::stiffnessChart() const {
 
 std::unique_ptr<PlotChart> MeshView::armsChart() const {
     const auto& samples = m_static->samples;
-    const int pairs = m_static->pairCount;
+    const int pairs = std::min(m_static->pairCount, 4);
     double maxL = 0;
-    for (const auto& s : samples) maxL = std::max({maxL, std::abs(s.l1), std::abs(s.l2), std::abs(s.l3)});
+    for (const auto& s : samples)
+        maxL = std::max({maxL, std::abs(s.l1), std::abs(s.l2), std::abs(s.l3), std::abs(s.l4)});
     const auto u = isSi(m_scene) ? detail::unitScale(maxL) : detail::UnitScale{};
     QVector<double> phase;
     QVector<QVector<double>> l(pairs);
     Extent ey;
     for (const auto& s : samples) {
         phase.push_back(s.phase);
-        const double ks[3] = {s.k1, s.k2, s.k3}, ls[3] = {s.l1, s.l2, s.l3};
+        const double ks[4] = {s.k1, s.k2, s.k3, s.k4}, ls[4] = {s.l1, s.l2, s.l3, s.l4};
         for (int i = 0; i < pairs; ++i) {
             l[i].push_back(ks[i] > 0 ? ls[i] / u.factor : kNaN);
             ey.add(l[i].back());
@@ -377,11 +378,11 @@ QString MeshView::readout(Panel panel, QPointF v) const {
     const StaticSample& s = m_static->samples[nearestSample(*m_static, v.x())];
     const bool si = isSi(m_scene);
     QString text = QStringLiteral("t / T = %1").arg(num(s.phase));
-    const double ks[3] = {s.k1, s.k2, s.k3}, ls[3] = {s.l1, s.l2, s.l3};
-    const int pairs = m_static->pairCount;
+    const double ks[4] = {s.k1, s.k2, s.k3, s.k4}, ls[4] = {s.l1, s.l2, s.l3, s.l4};
+    const int pairs = std::min(m_static->pairCount, 4);
     if (panel == Stiffness) {
         for (int i = 0; i < pairs; ++i) text += QStringLiteral("\nk%1 = %2").arg(i + 1).arg(num(ks[i]));
-        text += QStringLiteral("\nk_m = %1%2").arg(num(s.k1 + s.k2 + s.k3), si ? QStringLiteral(" N/m") : QString());
+        text += QStringLiteral("\nk_m = %1%2").arg(num(s.k1 + s.k2 + s.k3 + s.k4), si ? QStringLiteral(" N/m") : QString());
     } else if (panel == Arms) {
         for (int i = 0; i < pairs; ++i)
             if (ks[i] > 0) text += QStringLiteral("\nl%1 = %2%3").arg(i + 1).arg(num(ls[i]), si ? QStringLiteral(" m") : QString());
@@ -397,13 +398,16 @@ QString MeshView::csvText() const {
     if (!m_static) return {};
     using detail::csvNumber;
     const int pairs = m_static->pairCount;
-    QString s = pairs > 2 ? QStringLiteral("phase,k1,k2,k3,l1,l2,l3,dW_friction,dW_no_bending\n")
-                          : QStringLiteral("phase,k1,k2,l1,l2,dW_friction,dW_no_bending\n");
+    QString s = pairs > 3   ? QStringLiteral("phase,k1,k2,k3,k4,l1,l2,l3,l4,dW_friction,dW_no_bending\n")
+                : pairs > 2 ? QStringLiteral("phase,k1,k2,k3,l1,l2,l3,dW_friction,dW_no_bending\n")
+                            : QStringLiteral("phase,k1,k2,l1,l2,dW_friction,dW_no_bending\n");
     for (const auto& p : m_static->samples) {
         s += csvNumber(p.phase) + ',' + csvNumber(p.k1) + ',' + csvNumber(p.k2) + ',';
         if (pairs > 2) s += csvNumber(p.k3) + ',';
+        if (pairs > 3) s += csvNumber(p.k4) + ',';
         s += csvNumber(p.l1) + ',' + csvNumber(p.l2) + ',';
         if (pairs > 2) s += csvNumber(p.l3) + ',';
+        if (pairs > 3) s += csvNumber(p.l4) + ',';
         s += csvNumber(p.dWFriction) + ',' + csvNumber(p.dWNoBending) + '\n';
     }
     if (m_harmonics) {
