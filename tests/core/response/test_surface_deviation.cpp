@@ -138,6 +138,50 @@ TEST(SurfaceDeviation, SingleContactDeflectionIsLoadOverStiffnessPlusDeviation) 
         }
 }
 
+// gamma < 0 (approach longer than one base pitch, issue #12), c = 1.5: pairs j = -1, 0, 1 are
+// the pieces 0, 1, 2 and the pair numbers 3, 2, 1 (docs/model.md). The single contact
+// [gamma + c - 1, gamma + 1) = [0.3, 0.8) is pair 2 (j = 0, in approach throughout), so the
+// settled deflection there is F / k + g_2, whatever piece index carries it.
+TEST(SurfaceDeviation, LongApproachSingleContactTakesTheDeviationOfItsPairNumber) {
+    Scene s = table1({});
+    s.mesh.gamma = -0.2;
+    s.mesh.contactRatio = 1.5;
+    s.friction.mu = 0;
+    s.friction.beta = 0;
+    s.damping.zeta = 0.2;
+    const double dS = staticDeflection(s);
+    s.mesh.surfaceDeviation = {0.3 * dS, -0.2 * dS, 0.5 * dS};
+    ASSERT_TRUE(validate(s).empty()) << formatErrors(validate(s));
+    const GearPairModel model(s);
+    ASSERT_EQ(model.waveform().pairCount, 3);
+    const double F = s.load.torque / model.geometry().r1;
+    for (ResponseModel rm : {ResponseModel::Linear, ResponseModel::Nonlinear})
+        for (ResponseMethod m : kMethods) {
+            ResponseSpec sp;
+            sp.fm = 20.0;
+            sp.periods = 3;
+            sp.model = rm;
+            sp.applyLoad = true;
+            sp.samplesPerPeriod = 100;
+            const ResponseResult r = run(s, sp, m);
+            ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
+            double worst = 0;
+            int checked = 0;
+            for (const auto& smp : r.samples) {
+                const double phase = smp.t * sp.fm - std::floor(smp.t * sp.fm + 1e-9);
+                if (smp.t < 1.0 / sp.fm || std::abs(phase - 0.79) > 1e-6) continue;
+                const MeshSample ms = sampleMesh(model.waveform(), model.geometry(), 0.0, phase);
+                ASSERT_GT(ms.k[1], 0.0);  // piece 1 = j = 0 alone
+                ASSERT_EQ(ms.k[0] + ms.k[2], 0.0);
+                worst = std::max(worst, std::abs(smp.delta - (F / ms.km + s.mesh.surfaceDeviation[1])) / dS);
+                ++checked;
+                EXPECT_EQ(smp.contact.at(1), 1);  // pair 2 in drive contact
+            }
+            EXPECT_EQ(checked, 2);
+            EXPECT_LT(worst, 1e-6);
+        }
+}
+
 // Unequal deviations split the separation state: the exact piecewise propagator and the ARKODE
 // reference find the same per-pair events (pair, states, time) and the same states.
 TEST(SurfaceDeviation, PiecewiseMatchesReferenceWithUnequalDeviations) {
