@@ -106,7 +106,9 @@ TEST(CliGeometry, ShowLumpedComputesBitIdentically) {
         TempDir dir;
         const auto file = dir.path() / "lumped.json";
         writeFile(file, lumped.out);
-        if (longApproach) EXPECT_LT(j["mesh"]["gamma"].get<double>(), 0.0);
+        if (longApproach) {
+            EXPECT_LT(j["mesh"]["gamma"].get<double>(), 0.0);
+        }
         const CliResult a = runCli(with({"floquet", "--preset", preset, "--fm", "2500"}, sets));
         const CliResult b = runCli({"floquet", "--scene", file.string(), "--fm", "2500"});
         ASSERT_EQ(a.exitCode, 0) << a.err;
