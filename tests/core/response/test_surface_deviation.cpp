@@ -92,6 +92,18 @@ TEST(SurfaceDeviation, EqualDeviationsShiftTheSolution) {
     }
 }
 
+/// Three periods at fm = 20 under load, 100 samples per period: long enough for the heavily
+/// damped (zeta = 0.2) single-contact deflection to settle at its static value.
+ResponseSpec settlingSpec(ResponseModel model) {
+    ResponseSpec sp;
+    sp.fm = 20.0;
+    sp.periods = 3;
+    sp.model = model;
+    sp.applyLoad = true;
+    sp.samplesPerPeriod = 100;
+    return sp;
+}
+
 // In a single-contact segment with constant stiffness (no friction) the settled deflection is
 // F / k + g_i of the one pair in contact (P = k (delta - g_i) = F): pair 1 carries [0, gamma),
 // pair 2 [c - 1 + gamma, 1). Heavy damping settles the ringing of each segment change within
@@ -107,12 +119,7 @@ TEST(SurfaceDeviation, SingleContactDeflectionIsLoadOverStiffnessPlusDeviation) 
     const double F = s.load.torque / model.geometry().r1;
     for (ResponseModel rm : {ResponseModel::Linear, ResponseModel::Nonlinear})
         for (ResponseMethod m : kMethods) {
-            ResponseSpec sp;
-            sp.fm = 20.0;
-            sp.periods = 3;
-            sp.model = rm;
-            sp.applyLoad = true;
-            sp.samplesPerPeriod = 100;
+            const ResponseSpec sp = settlingSpec(rm);
             const ResponseResult r = run(s, sp, m);
             ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
             double worst = 0;
@@ -157,12 +164,7 @@ TEST(SurfaceDeviation, LongApproachSingleContactTakesTheDeviationOfItsPairNumber
     const double F = s.load.torque / model.geometry().r1;
     for (ResponseModel rm : {ResponseModel::Linear, ResponseModel::Nonlinear})
         for (ResponseMethod m : kMethods) {
-            ResponseSpec sp;
-            sp.fm = 20.0;
-            sp.periods = 3;
-            sp.model = rm;
-            sp.applyLoad = true;
-            sp.samplesPerPeriod = 100;
+            const ResponseSpec sp = settlingSpec(rm);
             const ResponseResult r = run(s, sp, m);
             ASSERT_EQ(r.status, ResponseStatus::Ok) << r.message;
             double worst = 0;
