@@ -20,6 +20,13 @@ namespace {
 
 constexpr int kProgressSteps = 1000;
 
+/// The cells a live preview can have at a measured wall time per cell.
+int budgetCells(double secondsPerCell) {
+    return static_cast<int>(std::clamp(MainWindow::kPreviewBudgetSeconds / secondsPerCell,
+                                       static_cast<double>(MainWindow::kMinPreviewCells),
+                                       static_cast<double>(MainWindow::kPreviewCells)));
+}
+
 }  // namespace
 
 // --- Chart ------------------------------------------------------------------------------------
@@ -167,11 +174,7 @@ strutt::ChartSpec MainWindow::previewSpec(strutt::ChartSpec spec, int maxCells) 
 void MainWindow::onDragStarted() {
     // Plan the drag's previews with the measured cost of a cell (the last full chart's or the
     // last previews').
-    m_previewCells = kPreviewCells;
-    if (m_secondsPerCell > 0.0)
-        m_previewCells = static_cast<int>(std::clamp(kPreviewBudgetSeconds / m_secondsPerCell,
-                                                     static_cast<double>(kMinPreviewCells),
-                                                     static_cast<double>(kPreviewCells)));
+    m_previewCells = m_secondsPerCell > 0.0 ? budgetCells(m_secondsPerCell) : kPreviewCells;
 }
 
 void MainWindow::wirePreview() {
@@ -218,8 +221,8 @@ void MainWindow::onPreviewFinished(const strutt::ui::ChartResult& result) {
     if (chart.computedCells > 0 && chart.seconds > 0.0) {  // the cost the next drag plans with
         const double perCell = chart.seconds / chart.computedCells;
         m_secondsPerCell = m_secondsPerCell > 0.0 ? 0.5 * (m_secondsPerCell + perCell) : perCell;
-        if (chart.seconds > 1.5 * kPreviewBudgetSeconds)  // too slow for this drag: shrink once
-            m_previewCells = std::max(kMinPreviewCells, static_cast<int>(kPreviewBudgetSeconds / perCell));
+        if (chart.seconds > 1.5 * kPreviewBudgetSeconds)  // too slow for this drag: only ever shrink
+            m_previewCells = std::min(m_previewCells, budgetCells(perCell));
     }
     m_stability->showChart(result.chart, m_previewScene, true, result.cellImage);
     ++m_previewsShown;
