@@ -5,6 +5,7 @@ add_executable(strutt_core_tests
   core/geometry/test_spur_geometry.cpp
   core/geometry/test_stiffness.cpp
   core/geometry/test_stiffness_four_pairs.cpp
+  core/geometry/test_stiffness_published.cpp
   core/scene/test_scene_validate.cpp
   core/scene/test_scene_io.cpp
   core/scene/test_operating_speed.cpp
