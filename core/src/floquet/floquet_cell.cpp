@@ -9,10 +9,14 @@
 //   - only the near-dominant multipliers get a condition number (as analyzeMonodromy), one
 //     per complex-conjugate pair; no sorted multiplier list, no messages, no split path (it
 //     never changes r, its estimate or the verdict: withSplitMultipliers keeps the dominant
-//     multiplier of the formed product).
-// The segment kernels are those of the reference (floquet_kernels.h, same arithmetic); the
-// results differ from computeFloquet only by the round-off of the fixed-size outer products
-// and LU, and the estimate by the one condition number per pair
+//     multiplier of the formed product);
+//   - unless settings.maxStepNorm is set, Taylor sub-steps of ||G|| h <= cellTaylorStepNorm(tol)
+//     (3 .. 8, by the tolerance; floquet_internal.h) instead of the reference's 3: fewer terms
+//     for the same tolerance, the round-off counted in the estimate as before.
+// The segment kernels are those of the reference (floquet_kernels.h, same arithmetic). With the
+// same sub-step norm the results differ from computeFloquet only by the round-off of the
+// fixed-size outer products and LU, and the estimate by the one condition number per pair; with
+// the longer sub-steps, r differs from the reference's within the two error estimates
 // (tests/core/floquet/test_floquet_cell.cpp).
 #include <array>
 #include <cmath>
@@ -289,9 +293,11 @@ std::optional<FloquetSummary> fastSummary(const PeriodicSystem& system,
                                           const FloquetSettings& settings) {
     FixedSystem<D> fs;
     if (!load(system, fs)) return std::nullopt;
+    FloquetSettings cell = settings;  // the sub-step norm for the tolerance, unless one is set
+    if (!(settings.maxStepNorm > 0)) cell.maxStepNorm = detail::cellTaylorStepNorm(settings.tol);
     // estimateMonodromyWork: the period's product, and the factored product the split path
     // may need (segments cut to ||G'|| h <= 2, at most 1e5 pieces each).
-    const double theta = settings.maxStepNorm > 0 ? settings.maxStepNorm : detail::kTaylorStepNorm;
+    const double theta = cell.maxStepNorm;
     double work = 0.0, split = 0.0;
     for (int i = 0; i < fs.count; ++i) {
         const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
@@ -304,7 +310,7 @@ std::optional<FloquetSummary> fastSummary(const PeriodicSystem& system,
         split += k * segmentWork(fs, g, g.h / k, theta);
     }
     if (!(work + split <= settings.maxSteps)) return failed();
-    return analyze<2 * D>(monodromy(fs, settings, work), system.period);
+    return analyze<2 * D>(monodromy(fs, cell, work), system.period);
 }
 
 }  // namespace

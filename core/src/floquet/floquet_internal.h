@@ -17,6 +17,17 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 
 constexpr int kMaxSeriesTerms = 400;
 constexpr double kTaylorStepNorm = 3.0;  ///< default ||G|| h of one Taylor sub-step
+/// The chart cells' default sub-step norm at tolerance tol (computeFloquetSummary; the reference
+/// computeMonodromy keeps kTaylorStepNorm). The terms of a series over ||G|| h = theta grow to
+/// ~ e^theta / sqrt(2 pi theta) before they fall, so its round-off (seriesError's sumAbs term)
+/// is ~ e^theta eps relative: theta = ln(tol / (1000 eps)) keeps it 1000x below tol. Fewer,
+/// longer sub-steps need fewer terms in all (a series to 1e-10 takes ~7 terms per unit of
+/// ||G|| h at theta = 3 and ~4.7 at theta = 8). Within [kTaylorStepNorm, 8]: beyond 8 the
+/// saving is < 4 % (measured, docs/PERFORMANCE.md "Chart cells").
+inline double cellTaylorStepNorm(double tol) {
+    const double theta = std::log(tol / (1000.0 * kEps));
+    return theta > 8.0 ? 8.0 : theta > kTaylorStepNorm ? theta : kTaylorStepNorm;
+}
 constexpr double kExpmStepNorm = 300.0;  ///< keep exp(G h) far from overflow
 /// More pieces than this are formed by repeated squaring (exp(G h) = exp(G h / 2^k)^(2^k)):
 /// the cost is then log2 of the period, not the period (slow speeds).

@@ -42,14 +42,18 @@ struct FixedTransition {
 
 /// Coefficients of a segment polynomial: deg + 1 matrices A_0 .. A_deg in any indexable
 /// container (std::vector<MatrixXd> of PolySegment, std::array of fixed-size matrices).
-/// shiftedCoefficients into out (same arithmetic).
+/// shiftedCoefficients into out: A(tau0 + x) = sum_i x^i sum_{j >= i} C(j, i) tau0^(j-i) A_j.
+/// The powers tau0^(j-i) by repeated multiplication (std::pow was ~2 % of a chart cell; for
+/// j - i <= 1, i.e. the degree-1 and -2 segments of the gear model, the two are exact alike).
 template <typename Coeffs>
 void shiftCoefficients(const Coeffs& A, int deg, double tau0, Coeffs& out) {
     for (int i = 0; i <= deg; ++i) {
         out[static_cast<std::size_t>(i)].setZero(A[0].rows(), A[0].cols());
-        for (int j = i; j <= deg; ++j)
-            out[static_cast<std::size_t>(i)] +=
-                binomial(j, i) * std::pow(tau0, j - i) * A[static_cast<std::size_t>(j)];
+        double power = 1.0;
+        for (int j = i; j <= deg; ++j) {
+            out[static_cast<std::size_t>(i)] += binomial(j, i) * power * A[static_cast<std::size_t>(j)];
+            power *= tau0;
+        }
     }
 }
 

@@ -75,11 +75,8 @@ double balanceScale(const PeriodicSystem& system) {
 }
 
 std::vector<Eigen::MatrixXd> shiftedCoefficients(const std::vector<Eigen::MatrixXd>& A, double tau0) {
-    const int deg = static_cast<int>(A.size()) - 1;
-    std::vector<Eigen::MatrixXd> out(A.size(), Eigen::MatrixXd::Zero(A[0].rows(), A[0].cols()));
-    for (int i = 0; i <= deg; ++i)
-        for (int j = i; j <= deg; ++j)
-            out[static_cast<std::size_t>(i)] += binomial(j, i) * std::pow(tau0, j - i) * A[static_cast<std::size_t>(j)];
+    std::vector<Eigen::MatrixXd> out(A.size());
+    shiftCoefficients(A, static_cast<int>(A.size()) - 1, tau0, out);  // floquet_kernels.h
     return out;
 }
 

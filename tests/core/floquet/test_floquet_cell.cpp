@@ -112,9 +112,18 @@ TEST(FloquetCell, FastPathEqualsTodaysResultsToItsErrorEstimate) {
         EXPECT_LE(std::abs(fast.logSpectralRadius - g.logSpectralRadius), bound) << cs[i].name;
         EXPECT_LE(std::abs(fast.logSpectralRadius - ref.logSpectralRadius), bound) << cs[i].name;
         EXPECT_DOUBLE_EQ(fast.floquetExponent, fast.logSpectralRadius / sys.period) << cs[i].name;
-        // The estimates themselves: the same quantities, not a loosened bound.
-        EXPECT_NEAR(fast.errorEstimate, g.errorEstimate, 0.05 * g.errorEstimate) << cs[i].name;
-        EXPECT_NEAR(fast.monodromyError, g.monodromyError, 0.05 * g.monodromyError) << cs[i].name;
+        // The estimates themselves, with the reference's Taylor sub-steps (||G|| h <= 3; the
+        // default cells take longer ones, LongerSubStepsKeepTheLineWithinTheEstimates): the same
+        // quantities, not a loosened bound.
+        FloquetSettings three = settingsOf(cs[i]);
+        three.maxStepNorm = 3.0;
+        const FloquetSummary fast3 = computeFloquetSummary(sys, three);
+        EXPECT_LE(std::abs(fast3.logSpectralRadius - g.logSpectralRadius), relativeEstimate(fast3))
+            << cs[i].name;
+        EXPECT_NEAR(fast3.errorEstimate, g.errorEstimate, 0.05 * g.errorEstimate) << cs[i].name;
+        EXPECT_NEAR(fast3.monodromyError, g.monodromyError, 0.05 * g.monodromyError) << cs[i].name;
+        // With the default sub-steps the monodromy still meets the requested tolerance.
+        EXPECT_LE(fast.monodromyError, cs[i].tol) << cs[i].name;
     }
 }
 
@@ -129,6 +138,35 @@ TEST(FloquetCell, FastPathEstimateBoundsItsActualError) {
         const double rFast = std::exp(fast.logSpectralRadius),
                      rExact = std::exp(exact.logSpectralRadius);
         EXPECT_LE(std::abs(rFast - rExact), fast.errorEstimate + exact.errorEstimate) << c.name;
+    }
+}
+
+// The cells' longer Taylor sub-steps (cellTaylorStepNorm: ||G|| h up to 8 at tol 1e-8, 6.1 at
+// 1e-10, the reference's 3 from ~1e-11.5 on) along a whole chart line of the Sec. 5 preset, f_m = 1
+// .. 13 in 400 cells as bench_floquet's chartLine walks it: every cell converges (status Ok), r is
+// within the sum of its estimate and that of a tol-1e-13 reference with sub-steps of ||G|| h <= 1,
+// and the monodromy's error estimate meets the requested tolerance in every cell. (It is up to 12x
+// larger than with ||G|| h <= 3, measured: the shorter sub-steps' series stop further below tol
+// because each term gains more; both stay within tol, which is what tol promises.)
+TEST(FloquetCell, LongerSubStepsKeepTheLineWithinTheEstimates) {
+    const Scene sec5 = presetScene("liu-parker-sec5");
+    FloquetSettings exact;
+    exact.tol = 1e-13;
+    exact.maxStepNorm = 1.0;
+    for (double tol : {1e-8, 1e-10, 1e-12}) {
+        FloquetSettings st;
+        st.tol = tol;
+        for (int k = 0; k < 400; ++k) {
+            const double fm = 1.0 + 12.0 * k / 399.0;
+            const PeriodicSystem sys = periodicSystem(sec5, fm);
+            const FloquetSummary fast = computeFloquetSummary(sys, st);
+            const FloquetSummary ref = summaryOf(computeFloquet(sys, exact));
+            ASSERT_EQ(fast.status, Status::Ok) << "tol " << tol << ", fm " << fm;
+            EXPECT_LE(std::abs(std::exp(fast.logSpectralRadius) - std::exp(ref.logSpectralRadius)),
+                      fast.errorEstimate + ref.errorEstimate)
+                << "tol " << tol << ", fm " << fm;
+            EXPECT_LE(fast.monodromyError, tol) << "tol " << tol << ", fm " << fm;
+        }
     }
 }
 
