@@ -151,10 +151,21 @@ TEST(ViewWidgets, PaintTheirResultAt900x600) {
         EXPECT_GT(grey, 0.3 * (y1 - y0)) << "tol line at x = " << x;
         const auto& p = accuracy.result()->points[static_cast<std::size_t>(accuracy.markedPoint())];
         const QPoint ring = pixelOf(accuracy, plot, QPointF(std::max(p.error, 1e-16), p.seconds));
+        // 16 directions about the point, dark at radius 7..9 px (the ring's antialiased stroke).
+        // The method's own curve runs through the point and covers the ring where it crosses it
+        // (twice, up to ~2 directions each, wherever its neighbours' timings put it: probing only
+        // the 4 axis directions failed ~1 run in 30 when the curve was nearly horizontal).
         int dark = 0;
-        for (const QPoint d : {QPoint(8, 0), QPoint(-8, 0), QPoint(0, 8), QPoint(0, -8)})
-            dark += image.pixelColor(ring + d).lightness() < 90 ? 1 : 0;
-        EXPECT_GE(dark, 3) << "ring about (" << ring.x() << ", " << ring.y() << ")";
+        for (int k = 0; k < 16; ++k) {
+            const double a = 2.0 * 3.14159265358979 * k / 16.0;
+            bool hit = false;
+            for (double rad : {7.0, 8.0, 9.0}) {
+                const QPoint d(static_cast<int>(std::lround(rad * std::cos(a))), static_cast<int>(std::lround(rad * std::sin(a))));
+                hit = hit || image.pixelColor(ring + d).lightness() < 90;
+            }
+            dark += hit ? 1 : 0;
+        }
+        EXPECT_GE(dark, 12) << "ring about (" << ring.x() << ", " << ring.y() << ")";
     }
     // Response: the transient's largest |u| sample (decimation keeps every column's extremes)
     // and the spectrum's largest bin are drawn in the signal's colour where the mapping says.
