@@ -121,65 +121,6 @@ Parts independentTooth(const SpurPairDesign& d, const SpurPairGeometry& g, int i
     return p;
 }
 
-}  // namespace
-
-TEST(PotentialEnergyPublished, TianPairGeometryIsTheStandardOne) {
-    const auto d = tianPair();
-    const auto g = spurGeometry(d);
-    ASSERT_TRUE(g.errors.empty());
-    const double alpha = 20.0 * kPi / 180.0;
-    // r_b = m z cos(alpha) / 2, r_f = m (z/2 - 1.25): the pinion's root circle is below its base
-    // circle (26.400 < 28.567 mm), the gear's above (72.800 > 72.169 mm).
-    EXPECT_NEAR(g.baseRadius[0], 28.566656e-3, 1e-9);  // 30.4 mm cos 20 deg
-    EXPECT_NEAR(g.baseRadius[1], 72.168393e-3, 1e-9);  // 76.8 mm cos 20 deg
-    EXPECT_NEAR(g.rootRadius[0], 26.4e-3, 1e-12);
-    EXPECT_NEAR(g.rootRadius[1], 72.8e-3, 1e-12);
-    // Tian's alpha2, the half tooth angle on the base circle, pi/(2z) + inv(alpha) for x = 0.
-    for (int i : {0, 1}) {
-        const double z = d.teeth[static_cast<std::size_t>(i)];
-        EXPECT_NEAR(halfThicknessAngle(d, g, i, g.baseRadius[static_cast<std::size_t>(i)]),
-                    kPi / (2.0 * z) + std::tan(alpha) - alpha, 1e-14);
-    }
-}
-
-// Each component of each tooth along the whole path of contact, against Tian's integrals (plus
-// the straight part in closed form for the pinion). Both sides are quadratures converged far below
-// the tolerance (the product's Gauss-Legendre at 64 panels to ~1e-12, see
-// PotentialEnergyStiffness.ConvergesInTheIntegrationResolution; Simpson here to < 1e-13), so 1e-9
-// is the agreement of two exact evaluations of the same published integrals, not a fit.
-TEST(PotentialEnergyPublished, ToothCompliancesEqualTianIntegralsAlongThePath) {
-    const auto d = tianPair();
-    const auto g = spurGeometry(d);
-    ASSERT_TRUE(g.errors.empty());
-    for (int k = 0; k <= 8; ++k) {
-        const double s = g.path.A + (g.path.E - g.path.A) * k / 8.0;
-        for (int i : {0, 1}) {
-            const ToothCompliance c = toothCompliance(d, g, i, s, 64);
-            const Parts t = independentTooth(d, g, i, s);
-            EXPECT_NEAR(c.bending, t.bending, 1e-9 * t.bending) << "gear " << i << ", s = " << s;
-            EXPECT_NEAR(c.shear, t.shear, 1e-9 * t.shear) << "gear " << i << ", s = " << s;
-            EXPECT_NEAR(c.axial, t.axial, 1e-9 * t.axial) << "gear " << i << ", s = " << s;
-        }
-    }
-}
-
-// The pair stiffness is the series connection of Hertz (Yang & Lin 1987: k_h = pi E b /
-// (4 (1 - nu^2)), independent of the contact point) and the two teeth.
-TEST(PotentialEnergyPublished, PairIsHertzInSeriesWithBothTeeth) {
-    const auto d = tianPair();
-    const auto g = spurGeometry(d);
-    const double kh = kPi * 2.068e11 * 16e-3 / (4.0 * (1.0 - 0.09));
-    EXPECT_NEAR(hertzStiffness(d), kh, 1e-15 * kh);
-    EXPECT_NEAR(kh, 2.85574e9, 1e4);  // 2.855e9 N/m: Hertz is ~ 5-8 % of the pair's compliance
-    for (double s : {g.path.A, 0.0, g.path.E}) {
-        const double compliance = 1.0 / kh + toothCompliance(d, g, 0, s, 32).total() +
-                                  toothCompliance(d, g, 1, s, 32).total();
-        EXPECT_NEAR(pairStiffness(d, g, s, 32), 1.0 / compliance, 1e-14 / compliance) << "s = " << s;
-    }
-}
-
-namespace {
-
 /// Sainsot, Velex & Duverger (2004), Eq. (8) with the coefficients of their Table 1 (as reprinted
 /// by Chen & Shao 2011, Table 1, and Ma et al. 2015), written out here once more, from Tian's
 /// parametrisation of the tooth: theta_f the half tooth angle at the root circle, S_f = 2 r_f
@@ -224,9 +165,31 @@ double sainsotFoundation(const SpurPairDesign& d, const SpurPairGeometry& g, int
 
 }  // namespace
 
-// The fillet-foundation compliance along the path, against Sainsot's closed form evaluated from
-// Tian's tooth parametrisation (no quadrature on either side: 1e-12 is round-off).
-TEST(PotentialEnergyPublished, FoundationIsSainsotsClosedForm) {
+TEST(PotentialEnergyPublished, TianPairGeometryIsTheStandardOne) {
+    const auto d = tianPair();
+    const auto g = spurGeometry(d);
+    ASSERT_TRUE(g.errors.empty());
+    const double alpha = 20.0 * kPi / 180.0;
+    // r_b = m z cos(alpha) / 2, r_f = m (z/2 - 1.25): the pinion's root circle is below its base
+    // circle (26.400 < 28.567 mm), the gear's above (72.800 > 72.169 mm).
+    EXPECT_NEAR(g.baseRadius[0], 28.566656e-3, 1e-9);  // 30.4 mm cos 20 deg
+    EXPECT_NEAR(g.baseRadius[1], 72.168393e-3, 1e-9);  // 76.8 mm cos 20 deg
+    EXPECT_NEAR(g.rootRadius[0], 26.4e-3, 1e-12);
+    EXPECT_NEAR(g.rootRadius[1], 72.8e-3, 1e-12);
+    // Tian's alpha2, the half tooth angle on the base circle, pi/(2z) + inv(alpha) for x = 0.
+    for (int i : {0, 1}) {
+        const double z = d.teeth[static_cast<std::size_t>(i)];
+        EXPECT_NEAR(halfThicknessAngle(d, g, i, g.baseRadius[static_cast<std::size_t>(i)]),
+                    kPi / (2.0 * z) + std::tan(alpha) - alpha, 1e-14);
+    }
+}
+
+// Each component of each tooth along the whole path of contact, against Tian's integrals (plus
+// the straight part in closed form for the pinion) and Sainsot's foundation. Both sides are quadratures converged far below
+// the tolerance (the product's Gauss-Legendre at 64 panels to ~1e-12, see
+// PotentialEnergyStiffness.ConvergesInTheIntegrationResolution; Simpson here to < 1e-13), so 1e-9
+// is the agreement of two exact evaluations of the same published integrals, not a fit.
+TEST(PotentialEnergyPublished, ToothCompliancesEqualTianAndSainsotAlongThePath) {
     const auto d = tianPair();
     const auto g = spurGeometry(d);
     ASSERT_TRUE(g.errors.empty());
@@ -234,9 +197,28 @@ TEST(PotentialEnergyPublished, FoundationIsSainsotsClosedForm) {
         const double s = g.path.A + (g.path.E - g.path.A) * k / 8.0;
         for (int i : {0, 1}) {
             const ToothCompliance c = toothCompliance(d, g, i, s, 64);
-            const double ref = sainsotFoundation(d, g, i, s);
-            EXPECT_NEAR(c.foundation, ref, 1e-12 * ref) << "gear " << i << ", s = " << s;
+            const Parts t = independentTooth(d, g, i, s);
+            EXPECT_NEAR(c.bending, t.bending, 1e-9 * t.bending) << "gear " << i << ", s = " << s;
+            EXPECT_NEAR(c.shear, t.shear, 1e-9 * t.shear) << "gear " << i << ", s = " << s;
+            EXPECT_NEAR(c.axial, t.axial, 1e-9 * t.axial) << "gear " << i << ", s = " << s;
+            // The foundation: closed forms on both sides, 1e-12 is round-off.
+            const double kf = sainsotFoundation(d, g, i, s);
+            EXPECT_NEAR(c.foundation, kf, 1e-12 * kf) << "gear " << i << ", s = " << s;
         }
     }
 }
 
+// The pair stiffness is the series connection of Hertz (Yang & Lin 1987: k_h = pi E b /
+// (4 (1 - nu^2)), independent of the contact point) and the two teeth.
+TEST(PotentialEnergyPublished, PairIsHertzInSeriesWithBothTeeth) {
+    const auto d = tianPair();
+    const auto g = spurGeometry(d);
+    const double kh = kPi * 2.068e11 * 16e-3 / (4.0 * (1.0 - 0.09));
+    EXPECT_NEAR(hertzStiffness(d), kh, 1e-15 * kh);
+    EXPECT_NEAR(kh, 2.85574e9, 1e4);  // 2.855e9 N/m: Hertz is ~ 5-8 % of the pair's compliance
+    for (double s : {g.path.A, 0.0, g.path.E}) {
+        const double compliance = 1.0 / kh + toothCompliance(d, g, 0, s, 32).total() +
+                                  toothCompliance(d, g, 1, s, 32).total();
+        EXPECT_NEAR(pairStiffness(d, g, s, 32), 1.0 / compliance, 1e-14 / compliance) << "s = " << s;
+    }
+}
