@@ -29,6 +29,7 @@ add_executable(strutt_core_tests
   core/floquet/test_hard_cases_degenerate.cpp
   core/floquet/test_slow_speeds.cpp
   core/floquet/test_floquet_cell.cpp
+  core/floquet/test_small_eigen.cpp
   core/stability/test_perturbation.cpp
   core/stability/test_perturbation_numeric.cpp
   core/stability/test_chart.cpp
