@@ -6,14 +6,16 @@
 //     are fixed-size Eigen types;
 //   - each segment's norm bound is formed once and serves the work estimate, the sub-step
 //     count and the split estimate (computeFloquet forms it five times);
+//   - the multipliers come from a fixed-size Hessenberg + Francis double-shift QR
+//     (small_eigen.h), with Eigen::EigenSolver only as the fallback when it does not converge;
 //   - only the near-dominant multipliers get a condition number (as analyzeMonodromy), one
 //     per complex-conjugate pair; no sorted multiplier list, no messages, no split path (it
 //     never changes r, its estimate or the verdict: withSplitMultipliers keeps the dominant
 //     multiplier of the formed product).
 // The segment kernels are those of the reference (floquet_kernels.h, same arithmetic); the
-// results differ from computeFloquet only by the round-off of the fixed-size outer products
-// and LU, and the estimate by the one condition number per pair
-// (tests/core/floquet/test_floquet_cell.cpp).
+// results differ from computeFloquet only by the round-off of the fixed-size outer products,
+// LU and eigenvalue solver, and the estimate by the one condition number per pair
+// (tests/core/floquet/test_floquet_cell.cpp, test_small_eigen.cpp).
 #include <array>
 #include <cmath>
 #include <complex>
@@ -23,6 +25,7 @@
 #include <stdexcept>
 
 #include "floquet/floquet_kernels.h"
+#include "floquet/small_eigen.h"
 #include "strutt/floquet/floquet.h"
 
 namespace strutt {
@@ -243,8 +246,16 @@ FloquetSummary analyze(const FixedMonodromy<N>& mono, double period) {
     FloquetSummary out;
     out.status = mono.status;
     out.monodromyError = mono.errorEstimate;
-    const Eigen::Matrix<std::complex<double>, N, 1> lambda =
-        Eigen::EigenSolver<Eigen::Matrix<double, N, N>>(mono.phi, false).eigenvalues();
+    // The multipliers from the fixed-size Hessenberg-QR (small_eigen.h); Eigen's solver only
+    // when that did not converge within its iteration cap.
+    bool converged = false;
+    const std::array<std::complex<double>, N> small =
+        detail::eigenvaluesOf<N>(mono.phi, &converged);
+    Eigen::Matrix<std::complex<double>, N, 1> lambda;
+    if (converged)
+        for (int i = 0; i < N; ++i) lambda(i) = small[static_cast<std::size_t>(i)];
+    else
+        lambda = Eigen::EigenSolver<Eigen::Matrix<double, N, N>>(mono.phi, false).eigenvalues();
     double rScaled = 0.0;
     for (int i = 0; i < N; ++i) rScaled = std::max(rScaled, std::abs(lambda(i)));
     out.logSpectralRadius =
@@ -261,7 +272,7 @@ FloquetSummary analyze(const FixedMonodromy<N>& mono, double period) {
     for (int i = 0; i < N; ++i) {
         if (rScaled - std::abs(lambda(i)) > jordan) continue;
         // Phi is real: the conjugate of a complex multiplier has the conjugate eigenvectors and
-        // so the same condition number; the EigenSolver returns both members of a pair, so the
+        // so the same condition number; both solvers return both members of a pair, so the
         // one with Im < 0 is skipped (analyzeMonodromy estimates both, equal to ~1e-9).
         if (lambda(i).imag() < 0.0) continue;
         err = std::max(
