@@ -393,7 +393,12 @@ TEST(SmallEigen, ChartCellsAsWithEigenSolver) {
     ASSERT_EQ(cs.size(), std::size(kBefore));
     for (std::size_t i = 0; i < cs.size(); ++i) {
         const PeriodicSystem sys = periodicSystem(cs[i].scene, cs[i].fm);
-        const FloquetSummary s = computeFloquetSummary(sys, settingsOf(cs[i]));
+        // kBefore was captured with the reference's Taylor sub-steps (||G|| h <= 3), before the
+        // cells' default became cellTaylorStepNorm(tol): the same sub-steps here, so that only
+        // the eigenvalue solver differs.
+        FloquetSettings st = settingsOf(cs[i]);
+        st.maxStepNorm = 3.0;
+        const FloquetSummary s = computeFloquetSummary(sys, st);
         const Before& b = kBefore[i];
         // The relative estimate of r the cell reports bounds |d ln r| to first order.
         const double rel = s.errorEstimate / std::exp(s.logSpectralRadius);
