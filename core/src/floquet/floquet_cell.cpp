@@ -205,28 +205,95 @@ FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings&
     return out;
 }
 
-/// eigenvalueCondition of floquet.cpp with a fixed-size complex LU (same iteration).
+/// |Re z| + |Im z|: LAPACK's CABS1, the pivot measure of zgetf2 (izamax), without hypot.
+inline double cabs1(std::complex<double> z) { return std::abs(z.real()) + std::abs(z.imag()); }
+
+/// 1 / z by scaling with max(|Re z|, |Im z|) first (no overflow of |z|^2 for any finite z != 0),
+/// one real division instead of libgcc's __divdc3 per use.
+inline std::complex<double> reciprocal(std::complex<double> z) {
+    const double s = std::max(std::abs(z.real()), std::abs(z.imag()));
+    const double re = z.real() / s, im = z.imag() / s;
+    const double d = 1.0 / (s * (re * re + im * im));
+    return {re * d, -im * d};
+}
+
+/// eigenvalueCondition of floquet.cpp (same shift, start vectors and two steps of inverse
+/// iteration for x and y) with a fixed-size complex LU of its own: partial pivoting by CABS1
+/// (zgetf2), the pivots' reciprocals formed once, no norm of the matrix. Eigen's PartialPivLU
+/// took ~2.6k instructions per call, mostly hypot (|z| in its pivot search and its L1 norm) and
+/// complex division.
 template <int N>
 double eigenvalueCondition(const Eigen::Matrix<double, N, N>& phi, double phiNorm,
                            std::complex<double> lambda) {
-    using MatC = Eigen::Matrix<std::complex<double>, N, N>;
-    using VecC = Eigen::Matrix<std::complex<double>, N, 1>;
-    const std::complex<double> shift =
-        lambda + std::complex<double>(1.0, 0.7) * (1e-10 * (std::abs(lambda) + phiNorm * 1e-6));
-    const MatC A = phi.template cast<std::complex<double>>() - shift * MatC::Identity();
-    const Eigen::PartialPivLU<MatC> lu(A);
-    VecC x, y;
-    for (int i = 0; i < N; ++i)  // a fixed, generic start vector
-        x(i) = y(i) = std::complex<double>(1.0 + 0.37 * static_cast<double>(i),
-                                           0.11 * static_cast<double>(i * i % 7));
-    for (int it = 0; it < 2; ++it) {
-        x = lu.solve(x);
-        x.normalize();
-        y = lu.adjoint().solve(y);
-        y.normalize();
+    using C = std::complex<double>;
+    const C shift = lambda + C(1.0, 0.7) * (1e-10 * (std::abs(lambda) + phiNorm * 1e-6));
+    // PA = LU in place: a[i][j] row-major, unit L below the diagonal, U on and above it.
+    std::array<std::array<C, N>, N> a;
+    for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j) a[i][j] = C(phi(i, j), 0.0) - (i == j ? shift : C(0.0, 0.0));
+    std::array<int, N> piv;
+    std::array<C, N> invDiag;
+    for (int k = 0; k < N; ++k) {
+        int p = k;
+        for (int i = k + 1; i < N; ++i)
+            if (cabs1(a[i][k]) > cabs1(a[p][k])) p = i;
+        piv[k] = p;
+        if (p != k) std::swap(a[p], a[k]);
+        if (!(cabs1(a[k][k]) > 0.0) || !std::isfinite(cabs1(a[k][k])))
+            return std::numeric_limits<double>::infinity();
+        invDiag[k] = reciprocal(a[k][k]);
+        for (int i = k + 1; i < N; ++i) {
+            const C l = a[i][k] * invDiag[k];
+            a[i][k] = l;
+            for (int j = k + 1; j < N; ++j) a[i][j] -= l * a[k][j];
+        }
     }
-    if (!x.allFinite() || !y.allFinite()) return std::numeric_limits<double>::infinity();
-    const double overlap = std::abs(y.dot(x));
+    // A x = b: b <- P b, L z = b, U x = z.
+    auto solve = [&](std::array<C, N>& v) {
+        for (int k = 0; k < N; ++k)
+            if (piv[k] != k) std::swap(v[k], v[piv[k]]);
+        for (int i = 1; i < N; ++i)
+            for (int j = 0; j < i; ++j) v[i] -= a[i][j] * v[j];
+        for (int i = N - 1; i >= 0; --i) {
+            for (int j = i + 1; j < N; ++j) v[i] -= a[i][j] * v[j];
+            v[i] *= invDiag[i];
+        }
+    };
+    // A^H y = c with A = P^T L U: U^H w = c, L^H u = w, y = P^T u.
+    auto solveAdjoint = [&](std::array<C, N>& v) {
+        for (int i = 0; i < N; ++i) {
+            for (int j = 0; j < i; ++j) v[i] -= std::conj(a[j][i]) * v[j];
+            v[i] *= std::conj(invDiag[i]);
+        }
+        for (int i = N - 1; i >= 0; --i)
+            for (int j = i + 1; j < N; ++j) v[i] -= std::conj(a[j][i]) * v[j];
+        for (int k = N - 1; k >= 0; --k)
+            if (piv[k] != k) std::swap(v[k], v[piv[k]]);
+    };
+    auto normalize = [](std::array<C, N>& v) {
+        double ss = 0.0;
+        for (const C& z : v) ss += std::norm(z);
+        const double inv = 1.0 / std::sqrt(ss);
+        for (C& z : v) z *= inv;
+    };
+    std::array<C, N> x, y;
+    for (int i = 0; i < N; ++i)  // a fixed, generic start vector
+        x[i] = y[i] = C(1.0 + 0.37 * static_cast<double>(i), 0.11 * static_cast<double>(i * i % 7));
+    for (int it = 0; it < 2; ++it) {
+        solve(x);
+        normalize(x);
+        solveAdjoint(y);
+        normalize(y);
+    }
+    C dot(0.0, 0.0);  // y^H x
+    bool finite = true;
+    for (int i = 0; i < N; ++i) {
+        finite = finite && std::isfinite(x[i].real()) && std::isfinite(x[i].imag()) &&
+                 std::isfinite(y[i].real()) && std::isfinite(y[i].imag());
+        dot += std::conj(y[i]) * x[i];
+    }
+    if (!finite) return std::numeric_limits<double>::infinity();
+    const double overlap = std::abs(dot);
     return overlap > 0 ? 1.0 / overlap : std::numeric_limits<double>::infinity();
 }
 
