@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "strutt/floquet/floquet.h"
 #include "strutt/model/model.h"
 #include "strutt/scene/scene.h"
 #include "strutt/scene/scene_io.h"
@@ -18,6 +19,13 @@ struct Case {
     double fm = 11.4;
     double tol = 1e-8;
 };
+
+/// The Floquet settings a case is computed with (its tolerance, the defaults otherwise).
+inline FloquetSettings settingsOf(const Case& c) {
+    FloquetSettings st;
+    st.tol = c.tol;
+    return st;
+}
 
 inline std::vector<Case> cases() {
     std::vector<Case> out;

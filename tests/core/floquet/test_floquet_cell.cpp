@@ -71,12 +71,6 @@ bool compatible(Verdict a, Verdict b) {
     return a == b || a == Verdict::Marginal || b == Verdict::Marginal;
 }
 
-FloquetSettings settingsOf(const cell_cases::Case& c) {
-    FloquetSettings st;
-    st.tol = c.tol;
-    return st;
-}
-
 TEST(FloquetCell, GoldenCasesAreValidScenes) {
     const auto cs = cell_cases::cases();
     ASSERT_EQ(cs.size(), std::size(kGolden));
@@ -87,7 +81,7 @@ TEST(FloquetCell, ReferencePathReproducesTodaysResults) {
     const auto cs = cell_cases::cases();
     for (std::size_t i = 0; i < cs.size(); ++i) {
         const FloquetResult r =
-            computeFloquet(periodicSystem(cs[i].scene, cs[i].fm), settingsOf(cs[i]));
+            computeFloquet(periodicSystem(cs[i].scene, cs[i].fm), cell_cases::settingsOf(cs[i]));
         const Golden& g = kGolden[i];
         EXPECT_EQ(r.status, g.status) << cs[i].name;
         EXPECT_EQ(r.verdict, g.verdict) << cs[i].name;
@@ -101,8 +95,8 @@ TEST(FloquetCell, FastPathEqualsTodaysResultsToItsErrorEstimate) {
     const auto cs = cell_cases::cases();
     for (std::size_t i = 0; i < cs.size(); ++i) {
         const PeriodicSystem sys = periodicSystem(cs[i].scene, cs[i].fm);
-        const FloquetSummary fast = computeFloquetSummary(sys, settingsOf(cs[i]));
-        const FloquetSummary ref = summaryOf(computeFloquet(sys, settingsOf(cs[i])));
+        const FloquetSummary fast = computeFloquetSummary(sys, cell_cases::settingsOf(cs[i]));
+        const FloquetSummary ref = summaryOf(computeFloquet(sys, cell_cases::settingsOf(cs[i])));
         const Golden& g = kGolden[i];
         const double bound = relativeEstimate(fast);
         EXPECT_EQ(fast.status, g.status) << cs[i].name;
@@ -115,7 +109,7 @@ TEST(FloquetCell, FastPathEqualsTodaysResultsToItsErrorEstimate) {
         // The estimates themselves, with the reference's Taylor sub-steps (||G|| h <= 3; the
         // default cells take longer ones, LongerSubStepsKeepTheLineWithinTheEstimates): the same
         // quantities, not a loosened bound.
-        FloquetSettings three = settingsOf(cs[i]);
+        FloquetSettings three = cell_cases::settingsOf(cs[i]);
         three.maxStepNorm = 3.0;
         const FloquetSummary fast3 = computeFloquetSummary(sys, three);
         EXPECT_LE(std::abs(fast3.logSpectralRadius - g.logSpectralRadius), relativeEstimate(fast3))
@@ -133,7 +127,7 @@ TEST(FloquetCell, FastPathEstimateBoundsItsActualError) {
     tight.tol = 1e-13;
     for (const auto& c : cs) {
         const PeriodicSystem sys = periodicSystem(c.scene, c.fm);
-        const FloquetSummary fast = computeFloquetSummary(sys, settingsOf(c));
+        const FloquetSummary fast = computeFloquetSummary(sys, cell_cases::settingsOf(c));
         const FloquetResult exact = computeFloquet(sys, tight);
         const double rFast = std::exp(fast.logSpectralRadius),
                      rExact = std::exp(exact.logSpectralRadius);

@@ -382,12 +382,6 @@ const Before kBefore[] = {
 };
 // clang-format on
 
-FloquetSettings settingsOf(const cell_cases::Case& c) {
-    FloquetSettings st;
-    st.tol = c.tol;
-    return st;
-}
-
 TEST(SmallEigen, ChartCellsAsWithEigenSolver) {
     const auto cs = cell_cases::cases();
     ASSERT_EQ(cs.size(), std::size(kBefore));
@@ -396,7 +390,7 @@ TEST(SmallEigen, ChartCellsAsWithEigenSolver) {
         // kBefore was captured with the reference's Taylor sub-steps (||G|| h <= 3), before the
         // cells' default became cellTaylorStepNorm(tol): the same sub-steps here, so that only
         // the eigenvalue solver differs.
-        FloquetSettings st = settingsOf(cs[i]);
+        FloquetSettings st = cell_cases::settingsOf(cs[i]);
         st.maxStepNorm = 3.0;
         const FloquetSummary s = computeFloquetSummary(sys, st);
         const Before& b = kBefore[i];
