@@ -76,8 +76,10 @@ public:
     /// A drag step arriving while a preview computes cancels and restarts it when that preview
     /// started less than this long ago; an older one finishes and the newest value (only the
     /// newest: nothing is queued) starts the moment it is shown. So a preview is shown at least
-    /// every kPreviewRestartMs + one preview's time, however fast the slider moves.
-    static constexpr int kPreviewRestartMs = 12;
+    /// every kPreviewRestartMs + one preview's time, however fast the slider moves: with the
+    /// budget below and its 1.5x overrun, 6 + 22.5 ms < 33 ms (at 12 it was 34.5 ms, and 34.7 ms
+    /// was measured; docs/PERFORMANCE.md "Slider drag and event-loop latency, 2026-12-25").
+    static constexpr int kPreviewRestartMs = 6;
     /// What one live preview may cost to compute: its cell count is this over the measured
     /// cost of a cell (the last previews', at first the last full chart's), so that previews
     /// keep up with the drag on a slow machine too; at least kMinPreviewCells.
