@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 
 #include "strutt/model/model.h"
@@ -157,7 +158,7 @@ TEST(ViewWidgets, PaintTheirResultAt900x600) {
         // the 4 axis directions failed ~1 run in 30 when the curve was nearly horizontal).
         int dark = 0;
         for (int k = 0; k < 16; ++k) {
-            const double a = 2.0 * 3.14159265358979 * k / 16.0;
+            const double a = 2.0 * std::numbers::pi * k / 16.0;
             bool hit = false;
             for (double rad : {7.0, 8.0, 9.0}) {
                 const QPoint d(static_cast<int>(std::lround(rad * std::cos(a))), static_cast<int>(std::lround(rad * std::sin(a))));
