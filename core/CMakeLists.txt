@@ -29,7 +29,7 @@ add_library(strutt_core
   src/model/static_analysis.cpp
   # floquet: monodromy methods, general linear periodic systems
   src/floquet/floquet.cpp src/floquet/floquet_methods.cpp src/floquet/floquet_reference.cpp
-  src/floquet/linear_periodic.cpp src/floquet/floquet_cell.cpp
+  src/floquet/linear_periodic.cpp src/floquet/floquet_cell.cpp src/floquet/period_family.cpp
   # stability: charts, boundaries, tongue labels, perturbation theory, chart CSV
   src/stability/tongue.cpp src/stability/perturbation.cpp src/stability/chart.cpp src/stability/adaptive_chart.cpp src/stability/crossing.cpp
   src/stability/boundary_search.cpp

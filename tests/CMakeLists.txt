@@ -31,6 +31,7 @@ add_executable(strutt_core_tests
   core/floquet/test_slow_speeds.cpp
   core/floquet/test_floquet_cell.cpp
   core/floquet/test_small_eigen.cpp
+  core/floquet/test_period_family.cpp
   core/stability/test_perturbation.cpp
   core/stability/test_perturbation_numeric.cpp
   core/stability/test_chart.cpp

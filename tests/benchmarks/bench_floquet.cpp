@@ -5,6 +5,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "strutt/floquet/floquet.h"
+#include "strutt/floquet/period_family.h"
 #include "strutt/model/model.h"
 #include "strutt/scene/scene_io.h"
 #include "strutt/stability/chart.h"
@@ -92,6 +93,47 @@ void chartLine(benchmark::State& state, double tol) {
     state.counters["us_per_cell"] = benchmark::Counter(400 * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+/// The same 400 cells as a chart line computes them (stability/chart_evaluator.h): the line's
+/// PeriodFamily prepared once per iteration (its cost included), then one series sum per piece
+/// and cell; a cell it does not answer goes through evaluateCell as in the chart.
+void chartLineFamily(benchmark::State& state, double tol) {
+    const auto& model = sec5Model();
+    FloquetSettings st;
+    st.tol = tol;
+    int answered = 0;
+    for (auto _ : state) {
+        const PeriodFamily family(model.periodicSystem(1.0, model.defaultBlock()), 1.0, st);
+        answered = 0;
+        for (int i = 0; i < 400; ++i) {
+            const double fm = 1.0 + 12.0 * i / 399.0;
+            if (const auto r = family.summary(1.0 / fm)) {
+                benchmark::DoNotOptimize(r->logSpectralRadius);
+                ++answered;
+            } else {
+                const ChartCell c = evaluateCell([&] { return model.periodicSystem(fm, model.defaultBlock()); }, st);
+                benchmark::DoNotOptimize(c.logSpectralRadius);
+            }
+        }
+    }
+    state.counters["us_per_cell"] = benchmark::Counter(400 * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["answered"] = answered;
+}
+
+/// Preparing a line's family alone (Sec. 5, fm >= 1).
+void lineFamilyBuild(benchmark::State& state, double tol) {
+    const auto& model = sec5Model();
+    FloquetSettings st;
+    st.tol = tol;
+    const PeriodicSystem unit = model.periodicSystem(1.0, model.defaultBlock());
+    int pieces = 0;
+    for (auto _ : state) {
+        const PeriodFamily family(unit, 1.0, st);
+        pieces = family.pieces();
+        benchmark::DoNotOptimize(pieces);
+    }
+    state.counters["pieces"] = pieces;
+}
+
 void expm6(benchmark::State& state) {
     Eigen::Matrix<double, 6, 6> g = Eigen::Matrix<double, 6, 6>::Random() * 0.5;
     for (auto _ : state) {
@@ -116,6 +158,9 @@ BENCHMARK_CAPTURE(chartCell, tol_1e-8, 1e-8);
 BENCHMARK_CAPTURE(chartCell, tol_1e-10, 1e-10);
 BENCHMARK_CAPTURE(chartLine, tol_1e-8, 1e-8)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(chartLine, tol_1e-10, 1e-10)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(chartLineFamily, tol_1e-8, 1e-8)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(chartLineFamily, tol_1e-10, 1e-10)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(lineFamilyBuild, tol_1e-8, 1e-8)->Unit(benchmark::kMicrosecond);
 BENCHMARK(expm6);
 
 BENCHMARK_MAIN();

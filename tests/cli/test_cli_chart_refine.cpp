@@ -45,7 +45,10 @@ std::vector<std::string> split(const std::string& text, char sep) {
 // 49fb5f6 (--boundary-tol 1e-9), same curves and order; the cells file is unchanged. Both were
 // regenerated for the cells' longer Taylor sub-steps and fixed-size eigenvalue solver (issue #15
 // item 1): the same 341 verdicts, every spectral radius within 6.3e-15 of before (the cells'
-// estimates are ~1e-9), every boundary point within 1.6e-12 of the axis span.
+// estimates are ~1e-9), every boundary point within 1.6e-12 of the axis span. And again for the
+// chart lines' period families (PeriodFamily, a power series in T per piece instead of the
+// Taylor recursion): the same 341 verdicts, every spectral radius within 1.2e-10 of before (the
+// cells' estimates are ~1e-9), every boundary point within 6.7e-11 of the axis span.
 const std::vector<std::string> kChart = {"chart", "--preset", "liu-parker-sec5", "--x", "fm:10:13:31", "--y",
                                          "mesh.epsilon:0:0.3:11"};
 

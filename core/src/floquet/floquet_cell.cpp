@@ -28,8 +28,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "floquet/cell_analysis.h"
 #include "floquet/floquet_kernels.h"
-#include "floquet/small_eigen.h"
 #include "strutt/floquet/floquet.h"
 
 namespace strutt {
@@ -119,40 +119,9 @@ double segmentWork(const FixedSystem<D>& fs, const FixedSegment<D>& g, double h,
     return std::isfinite(x) ? std::max(1.0, std::ceil(x)) : 1e300;
 }
 
-/// ScaledProduct with a fixed-size matrix (same arithmetic).
-template <int N>
-struct FixedProduct {
-    Eigen::Matrix<double, N, N> phi = Eigen::Matrix<double, N, N>::Identity();
-    double logScale = 0.0;
-    double relError = 0.0;
-
-    void leftMultiply(const detail::FixedTransition<N>& t) {
-        const double before = std::log(phi.cwiseAbs().maxCoeff()) + logScale;
-        phi = (t.phi * phi).eval();
-        logScale += t.logScale;
-        const double pn = phi.cwiseAbs().maxCoeff();
-        if (pn > 1e100 || pn < 1e-100) {
-            phi /= pn;
-            logScale += std::log(pn);
-        }
-        const double after = std::log(phi.cwiseAbs().maxCoeff()) + logScale;
-        const double segNorm = std::log(t.phi.cwiseAbs().maxCoeff()) + t.logScale;
-        const double amplification = std::exp(std::min(segNorm + before - after, 700.0));
-        relError = relError + t.relError * std::max(amplification, 1.0) + kEps;
-    }
-};
-
-template <int N>
-struct FixedMonodromy {
-    Eigen::Matrix<double, N, N> phi;
-    double logScale = 0.0;
-    double errorEstimate = 0.0;
-    Status status = Status::Ok;
-};
-
 /// computeMonodromy (Expm) on the fixed system; work = its productWork.
 template <int D>
-FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings& settings,
+detail::FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings& settings,
                                 double work) {
     constexpr int N = 2 * D;
     using MatN = Eigen::Matrix<double, N, N>;
@@ -160,10 +129,10 @@ FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings&
     FloquetSettings step = settings;
     if (work > detail::kStepsWithinTol)
         step.tol = std::max(settings.tol * detail::kStepsWithinTol / work, detail::kStepTolFloor);
-    FixedMonodromy<N> out;
+    detail::FixedMonodromy<N> out;
     Coeffs shifted;
     auto pass = [&](const FloquetSettings& st) {
-        FixedProduct<N> product;
+        detail::FixedProduct<N> product;
         out.status = Status::Ok;
         for (int i = 0; i < fs.count; ++i) {
             const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
@@ -205,167 +174,6 @@ FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings&
     return out;
 }
 
-/// |Re z| + |Im z|: LAPACK's CABS1, the pivot measure of zgetf2 (izamax), without hypot.
-inline double cabs1(std::complex<double> z) { return std::abs(z.real()) + std::abs(z.imag()); }
-
-/// 1 / z by scaling with max(|Re z|, |Im z|) first (no overflow of |z|^2 for any finite z != 0),
-/// one real division instead of libgcc's __divdc3 per use.
-inline std::complex<double> reciprocal(std::complex<double> z) {
-    const double s = std::max(std::abs(z.real()), std::abs(z.imag()));
-    const double re = z.real() / s, im = z.imag() / s;
-    const double d = 1.0 / (s * (re * re + im * im));
-    return {re * d, -im * d};
-}
-
-/// eigenvalueCondition of floquet.cpp (same shift, start vectors and two steps of inverse
-/// iteration for x and y) with a fixed-size complex LU of its own: partial pivoting by CABS1
-/// (zgetf2), the pivots' reciprocals formed once, no norm of the matrix. Eigen's PartialPivLU
-/// took ~2.6k instructions per call, mostly hypot (|z| in its pivot search and its L1 norm) and
-/// complex division.
-template <int N>
-double eigenvalueCondition(const Eigen::Matrix<double, N, N>& phi, double phiNorm,
-                           std::complex<double> lambda) {
-    using C = std::complex<double>;
-    const C shift = lambda + C(1.0, 0.7) * (1e-10 * (std::abs(lambda) + phiNorm * 1e-6));
-    // PA = LU in place: a[i][j] row-major, unit L below the diagonal, U on and above it.
-    std::array<std::array<C, N>, N> a;
-    for (int i = 0; i < N; ++i)
-        for (int j = 0; j < N; ++j) a[i][j] = C(phi(i, j), 0.0) - (i == j ? shift : C(0.0, 0.0));
-    std::array<int, N> piv;
-    std::array<C, N> invDiag;
-    for (int k = 0; k < N; ++k) {
-        int p = k;
-        for (int i = k + 1; i < N; ++i)
-            if (cabs1(a[i][k]) > cabs1(a[p][k])) p = i;
-        piv[k] = p;
-        if (p != k) std::swap(a[p], a[k]);
-        if (!(cabs1(a[k][k]) > 0.0) || !std::isfinite(cabs1(a[k][k])))
-            return std::numeric_limits<double>::infinity();
-        invDiag[k] = reciprocal(a[k][k]);
-        for (int i = k + 1; i < N; ++i) {
-            const C l = a[i][k] * invDiag[k];
-            a[i][k] = l;
-            for (int j = k + 1; j < N; ++j) a[i][j] -= l * a[k][j];
-        }
-    }
-    // A x = b: b <- P b, L z = b, U x = z.
-    auto solve = [&](std::array<C, N>& v) {
-        for (int k = 0; k < N; ++k)
-            if (piv[k] != k) std::swap(v[k], v[piv[k]]);
-        for (int i = 1; i < N; ++i)
-            for (int j = 0; j < i; ++j) v[i] -= a[i][j] * v[j];
-        for (int i = N - 1; i >= 0; --i) {
-            for (int j = i + 1; j < N; ++j) v[i] -= a[i][j] * v[j];
-            v[i] *= invDiag[i];
-        }
-    };
-    // A^H y = c with A = P^T L U: U^H w = c, L^H u = w, y = P^T u.
-    auto solveAdjoint = [&](std::array<C, N>& v) {
-        for (int i = 0; i < N; ++i) {
-            for (int j = 0; j < i; ++j) v[i] -= std::conj(a[j][i]) * v[j];
-            v[i] *= std::conj(invDiag[i]);
-        }
-        for (int i = N - 1; i >= 0; --i)
-            for (int j = i + 1; j < N; ++j) v[i] -= std::conj(a[j][i]) * v[j];
-        for (int k = N - 1; k >= 0; --k)
-            if (piv[k] != k) std::swap(v[k], v[piv[k]]);
-    };
-    auto normalize = [](std::array<C, N>& v) {
-        double ss = 0.0;
-        for (const C& z : v) ss += std::norm(z);
-        const double inv = 1.0 / std::sqrt(ss);
-        for (C& z : v) z *= inv;
-    };
-    std::array<C, N> x, y;
-    for (int i = 0; i < N; ++i)  // a fixed, generic start vector
-        x[i] = y[i] = C(1.0 + 0.37 * static_cast<double>(i), 0.11 * static_cast<double>(i * i % 7));
-    for (int it = 0; it < 2; ++it) {
-        solve(x);
-        normalize(x);
-        solveAdjoint(y);
-        normalize(y);
-    }
-    C dot(0.0, 0.0);  // y^H x
-    bool finite = true;
-    for (int i = 0; i < N; ++i) {
-        finite = finite && std::isfinite(x[i].real()) && std::isfinite(x[i].imag()) &&
-                 std::isfinite(y[i].real()) && std::isfinite(y[i].imag());
-        dot += std::conj(y[i]) * x[i];
-    }
-    if (!finite) return std::numeric_limits<double>::infinity();
-    const double overlap = std::abs(dot);
-    return overlap > 0 ? 1.0 / overlap : std::numeric_limits<double>::infinity();
-}
-
-FloquetSummary failed() {
-    FloquetSummary out;
-    out.status = Status::Failed;
-    out.verdict = Verdict::Marginal;
-    out.logSpectralRadius = out.floquetExponent = std::numeric_limits<double>::quiet_NaN();
-    out.errorEstimate = std::numeric_limits<double>::infinity();
-    return out;
-}
-
-/// analyzeMonodromy's r, sigma, estimate and verdict.
-template <int N>
-FloquetSummary analyze(const FixedMonodromy<N>& mono, double period) {
-    if (mono.status == Status::Failed || !mono.phi.allFinite()) {
-        FloquetSummary out = failed();
-        out.monodromyError = mono.errorEstimate;
-        return out;
-    }
-    FloquetSummary out;
-    out.status = mono.status;
-    out.monodromyError = mono.errorEstimate;
-    // The multipliers from the fixed-size Hessenberg-QR (small_eigen.h); Eigen's solver only
-    // when that did not converge within its iteration cap.
-    bool converged = false;
-    const std::array<std::complex<double>, N> small =
-        detail::eigenvaluesOf<N>(mono.phi, &converged);
-    Eigen::Matrix<std::complex<double>, N, 1> lambda;
-    if (converged)
-        for (int i = 0; i < N; ++i) lambda(i) = small[static_cast<std::size_t>(i)];
-    else
-        lambda = Eigen::EigenSolver<Eigen::Matrix<double, N, N>>(mono.phi, false).eigenvalues();
-    double rScaled = 0.0;
-    for (int i = 0; i < N; ++i) rScaled = std::max(rScaled, std::abs(lambda(i)));
-    out.logSpectralRadius =
-        (rScaled > 0 ? std::log(rScaled) : -std::numeric_limits<double>::infinity()) +
-        mono.logScale;
-    out.floquetExponent = out.logSpectralRadius / period;
-    // First-order perturbation kappa ||dPhi|| of every multiplier of (nearly) the largest
-    // modulus, capped by the Jordan-block bound (analyzeMonodromy).
-    const double eps = std::max(mono.errorEstimate, N * kEps);
-    const double phiNorm = mono.phi.norm();
-    const double dPhi = eps * phiNorm;
-    const double jordan = std::sqrt(eps) * phiNorm;
-    double err = 0.0;
-    for (int i = 0; i < N; ++i) {
-        if (rScaled - std::abs(lambda(i)) > jordan) continue;
-        // Phi is real: the conjugate of a complex multiplier has the conjugate eigenvectors and
-        // so the same condition number; both solvers return both members of a pair, so the
-        // one with Im < 0 is skipped (analyzeMonodromy estimates both, equal to ~1e-9).
-        if (lambda(i).imag() < 0.0) continue;
-        err = std::max(
-            err, std::min(eigenvalueCondition<N>(mono.phi, phiNorm, lambda(i)) * dPhi, jordan));
-    }
-    const double relErr = rScaled > 0 ? err / rScaled : std::numeric_limits<double>::infinity();
-    const bool representable = !(out.logSpectralRadius > 709.0 || out.logSpectralRadius < -745.0);
-    out.errorEstimate = representable ? relErr * std::exp(out.logSpectralRadius) : relErr;
-    const double lo = relErr < 1.0 ? out.logSpectralRadius + std::log1p(-relErr)
-                                   : -std::numeric_limits<double>::infinity();
-    const double hi = out.logSpectralRadius + std::log1p(relErr);
-    out.verdict = lo > 0.0 ? Verdict::Unstable : hi < 0.0 ? Verdict::Stable : Verdict::Marginal;
-    if (representable) {
-        std::array<Multiplier, N> mu;
-        for (int i = 0; i < N; ++i)
-            mu[static_cast<std::size_t>(i)] = {0.5 * std::log(std::norm(lambda(i))) + mono.logScale,
-                                               std::arg(lambda(i))};
-        out.pairIndicator = pairIndicator(mu, 1.0 + out.errorEstimate);
-    }
-    return out;
-}
-
 template <int D>
 std::optional<FloquetSummary> fastSummary(const PeriodicSystem& system,
                                           const FloquetSettings& settings) {
@@ -387,8 +195,8 @@ std::optional<FloquetSummary> fastSummary(const PeriodicSystem& system,
         const double k = std::isfinite(x) ? std::clamp(std::ceil(x), 1.0, 1e5) : 1e5;
         split += k * segmentWork(fs, g, g.h / k, theta);
     }
-    if (!(work + split <= settings.maxSteps)) return failed();
-    return analyze<2 * D>(monodromy(fs, cell, work), system.period);
+    if (!(work + split <= settings.maxSteps)) return detail::failedSummary();
+    return detail::analyzeCell<2 * D>(monodromy(fs, cell, work), system.period);
 }
 
 }  // namespace

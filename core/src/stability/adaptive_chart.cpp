@@ -56,13 +56,17 @@ class AdaptiveGrid {
           m_ny(chart.y.count),
           m_fmOnX(eval.spec().x.isFm()),
           m_lineCount(m_fmOnX ? m_ny : m_nx),
-          m_models(static_cast<std::size_t>(m_lineCount)),
-          m_modelOnce(static_cast<std::size_t>(m_lineCount)),
           m_evaluated(static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_ny), 0),
           m_queued(m_evaluated.size(), 0),
           m_seeded(m_evaluated.size(), 0) {}
 
     void run(const std::function<void()>& coarseDone) {
+        // Every line is used (the border is evaluated in full): prepare them all in parallel
+        // first. Built on demand instead, the two threads of a phase ask for the same line at
+        // once (the nodes come in grid order) and one waits for the other's preparation.
+        m_exec.parallelFor(m_lineCount, [&](int l) {
+            if (!stopped()) (void)line(l);
+        });
         const int sx = adaptiveStride(m_nx), sy = adaptiveStride(m_ny);
         m_dilation = m_fmOnX ? sy : sx;
         std::vector<Block> pending;
@@ -163,25 +167,16 @@ class AdaptiveGrid {
         });
     }
 
-    /// The line model of line l (fm varies along it), built once on first use.
-    const GearPairModel* model(int line) {
-        const auto l = static_cast<std::size_t>(line);
-        std::call_once(m_modelOnce[l], [&] {
-            const double xv = m_fmOnX ? m_chart.x.min : m_chart.x.value(line);
-            const double yv = m_fmOnX ? m_chart.y.value(line) : m_chart.y.min;
-            m_models[l] = m_eval.lineModel(xv, yv);
-        });
-        return m_models[l].get();
-    }
+    /// Line l (fm varies along it): the evaluator's, built once on first use.
+    const ChartLine* line(int l) const { return m_eval.line(l); }
 
     void evaluate(const std::vector<int>& nodes) {
         m_exec.parallelFor(static_cast<int>(nodes.size()), [&](int k) {
             if (stopped()) return;
             const int idx = nodes[static_cast<std::size_t>(k)];
             const int i = idx % m_nx, j = idx / m_nx;
-            const GearPairModel* m = model(m_fmOnX ? j : i);
             m_chart.cells[static_cast<std::size_t>(idx)] =
-                m_eval.evaluate(m_chart.x.value(i), m_chart.y.value(j), m);
+                m_eval.evaluate(m_chart.x.value(i), m_chart.y.value(j), line(m_fmOnX ? j : i));
             m_evaluated[static_cast<std::size_t>(idx)] = 1;
             ++m_done;
         });
@@ -240,7 +235,8 @@ class AdaptiveGrid {
         std::vector<std::vector<int>> seeds(lines.size());
         m_exec.parallelFor(static_cast<int>(lines.size()), [&](int n) {
             if (stopped()) return;
-            const GearPairModel* m = model(lines[static_cast<std::size_t>(n)]);
+            const ChartLine* cl = line(lines[static_cast<std::size_t>(n)]);
+            const GearPairModel* m = cl != nullptr ? cl->model.get() : nullptr;
             if (m == nullptr) return;
             PerturbationResult pr;
             try {
@@ -371,8 +367,6 @@ class AdaptiveGrid {
     bool m_fmOnX;
     int m_lineCount;
     int m_dilation = 1;
-    std::vector<std::unique_ptr<GearPairModel>> m_models;
-    std::vector<std::once_flag> m_modelOnce;
     std::vector<char> m_evaluated;  // written by the workers of one evaluate() at distinct cells
     std::vector<char> m_queued;
     std::vector<char> m_seeded;

@@ -87,13 +87,13 @@ private:
         const double xb = m_chart.x.value(b.first), yb = m_chart.y.value(b.second);
         // Along the fm axis the non-fm coordinates are fixed: one model for the whole bisection.
         const bool alongFm = (e < nH && m_spec.x.isFm()) || (e >= nH && m_spec.y.isFm());
-        const auto model = alongFm ? m_eval.lineModel(xa, ya) : nullptr;
+        const detail::ChartLine* line = alongFm ? m_eval.line(m_eval.lineOf(a.first, a.second)) : nullptr;
         // The tolerance is a fraction of the axis span; along one edge (one cell) in t.
         const ChartAxis& axis = e < nH ? m_chart.x : m_chart.y;
         const double tolT = std::min(0.25, m_spec.boundaryTolerance * (axis.count - 1));
         const detail::Crossing c = detail::locateCrossing(
             cell(a), cell(b),
-            [&](double t) { return m_eval.evaluate(xa + t * (xb - xa), ya + t * (yb - ya), model.get()); }, tolT);
+            [&](double t) { return m_eval.evaluate(xa + t * (xb - xa), ya + t * (yb - ya), line); }, tolT);
         evaluations += c.evaluations;
         return {xa + c.t * (xb - xa), ya + c.t * (yb - ya)};
     }
@@ -244,8 +244,9 @@ std::vector<NarrowTongue> probeNarrow(const StabilityChart& chart, const Evaluat
         if (control.stop.stop_requested()) return;
         const double ov = other.value(line);
         const double xv = spec.x.isFm() ? 0.0 : ov, yv = spec.x.isFm() ? ov : 0.0;
-        const auto model = eval.lineModel(xv, yv);
-        if (!model) return;
+        const detail::ChartLine* cl = eval.line(line);
+        const GearPairModel* model = cl != nullptr ? cl->model.get() : nullptr;
+        if (model == nullptr) return;
         PerturbationResult pr;
         try {
             pr = computePerturbation(*model, {6, PerturbationVariant::MeanCorrected});
@@ -255,7 +256,7 @@ std::vector<NarrowTongue> probeNarrow(const StabilityChart& chart, const Evaluat
         auto cellAt = [&](int i) -> const ChartCell& { return spec.x.isFm() ? chart.at(i, line) : chart.at(line, i); };
         auto cellAtFm = [&](double fm) {
             ++evaluations;
-            return spec.x.isFm() ? eval.evaluate(fm, ov, model.get()) : eval.evaluate(ov, fm, model.get());
+            return spec.x.isFm() ? eval.evaluate(fm, ov, cl) : eval.evaluate(ov, fm, cl);
         };
         for (const Tongue& t : pr.tongues) {
             const double b = t.fmBackbone;
@@ -444,22 +445,16 @@ Scene stabilityInputs(const Scene& scene) {
 }
 
 ChartCell evaluateCell(const std::function<PeriodicSystem()>& makeSystem, const FloquetSettings& settings) {
-    ChartCell c;
     try {
         // The fast path (equal to computeFloquet to within the error estimate, floquet.h).
-        const FloquetSummary r = computeFloquetSummary(makeSystem(), settings);
-        c.logSpectralRadius = r.logSpectralRadius;
-        c.floquetExponent = r.floquetExponent;
-        c.errorEstimate = r.errorEstimate;
-        c.pairIndicator = r.pairIndicator;
-        c.verdict = r.verdict;
-        c.status = r.status;
+        return detail::cellOf(computeFloquetSummary(makeSystem(), settings));
     } catch (const std::exception&) {
+        ChartCell c;
         c.status = Status::Failed;
         c.logSpectralRadius = c.floquetExponent = std::numeric_limits<double>::quiet_NaN();
+        c.computed = true;
+        return c;
     }
-    c.computed = true;
-    return c;
 }
 
 StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, const ChartRunControl& control) {
@@ -502,7 +497,7 @@ StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, 
                 if (!lines) return u;
                 return alongX ? u * nx + pos : pos * nx + u;
             };
-            std::unique_ptr<GearPairModel> model;
+            const detail::ChartLine* line = nullptr;
             for (int pos = 0; pos < unitLength; ++pos) {
                 if (coarse && pos % stride != 0) continue;
                 const int idx = cellIndex(pos);
@@ -510,8 +505,8 @@ StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, 
                 if (c.computed) continue;
                 if (control.stop.stop_requested()) return;
                 const double xv = spec.x.value(idx % nx), yv = spec.y.value(idx / nx);
-                if (lines && !model) model = eval.lineModel(xv, yv);
-                c = eval.evaluate(xv, yv, model.get());
+                if (lines && line == nullptr) line = eval.line(u);
+                c = lines ? eval.evaluate(xv, yv, line) : eval.evaluate(xv, yv, static_cast<const GearPairModel*>(nullptr));
                 const int d = ++done;
                 if (control.progress && (d % 64 == 0 || d == total)) control.progress(static_cast<double>(d) / total);
             }

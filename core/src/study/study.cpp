@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "stability/chart_evaluator.h"
 #include "stability/crossing.h"
 #include "strutt/model/model.h"
 #include "strutt/response/sweep.h"
@@ -24,13 +25,17 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// The Floquet analysis of one design along fm: the same evaluation as a stability chart's line
-/// (computeStabilityChart, chart.cpp: the line's GearPairModel, its default block, computeFloquet
-/// with the same settings), so a study row reproduces the chart's cells and located edges bit
-/// for bit.
+/// (computeStabilityChart, chart.cpp: the line's GearPairModel and PeriodFamily, its default
+/// block, the same settings; stability/chart_evaluator.h), so a study row reproduces the cells
+/// and located edges of a chart line over the same fm axis bit for bit (of a chart of up to ~260
+/// lines; beyond, kLineFamilyBudget may cut a chart line's family shorter than the study's).
 class FmLine {
 public:
     FmLine(const GearPairModel& model, const StudySpec& spec, StudyCost& cost)
-        : m_model(model), m_spec(spec), m_cost(cost) {}
+        : m_model(model),
+          m_spec(spec),
+          m_cost(cost),
+          m_family(detail::lineFamily(model, std::min(spec.fmMin, spec.fmMax), spec.floquet, 1)) {}
 
     [[nodiscard]] double fmAt(int i) const {
         return m_spec.fmMin + (m_spec.fmMax - m_spec.fmMin) * i / (m_spec.fmCount - 1);
@@ -39,7 +44,7 @@ public:
     /// One cell, as the chart's Evaluator computes it.
     ChartCell evaluate(double fm) {
         ++m_cost.floquetEvaluations;
-        return evaluateCell([&] { return m_model.periodicSystem(fm, m_model.defaultBlock()); }, m_spec.floquet);
+        return detail::evaluateOnLine(m_model, m_family ? &*m_family : nullptr, fm, m_spec.floquet);
     }
 
     /// The verdict change between fm = xa and xb (cells a, b of opposite verdicts), located as
@@ -64,6 +69,7 @@ private:
     const GearPairModel& m_model;
     const StudySpec& m_spec;
     StudyCost& m_cost;
+    std::optional<PeriodFamily> m_family;  ///< the line's systems, as a chart line prepares them
 };
 
 bool unstable(const ChartCell& c) { return c.computed && c.verdict == Verdict::Unstable; }
