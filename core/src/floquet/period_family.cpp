@@ -44,7 +44,11 @@ constexpr int kMaxOrder = 64;     ///< D_m stored for m <= kMaxOrder
 constexpr int kMaxDegree = 7;     ///< stiffness polynomial degree of a segment
 constexpr double kBuildMargin = 1e-3;  ///< the prepared series converge this far below tol
 constexpr double kDropFactor = 1e-6;   ///< dropped coefficients: below this x tol x e^-theta
-constexpr int kMaxLevels = 24;         ///< levels of halved periods (96 pieces need <= 8)
+/// Level k covers covered / 4^k: a quarter of the period per level keeps the preparation at
+/// <= 4/3 of the finest level's (halving: <= 2x) at a few more pieces per cell in between
+/// (Sec. 5, fm 1 .. 13: 8 and 3 pieces; with halving 8, 4, 3 and 30 % more preparation).
+constexpr int kLevelShift = 2;
+constexpr int kMaxLevels = 24;
 
 /// Sub-step norm of the cells (computeFloquetSummary's rule).
 double cellTheta(const FloquetSettings& settings) {
@@ -95,7 +99,7 @@ struct Family final : FamilyBase {
         double period = 0.0;
         std::vector<Piece> parts;
     };
-    std::vector<Level> levels;  ///< periods covered / 2^k, k = 0, 1, ..: finest first
+    std::vector<Level> levels;  ///< periods covered / 4^k, k = 0, 1, ..: finest first
 
     /// Loads and checks the unit system; false when the family cannot take it.
     bool load(const PeriodicSystem& unit) {
@@ -267,12 +271,12 @@ struct Family final : FamilyBase {
         return false;
     }
 
-    /// Pieces of every level for the covered period T: level k covers T / 2^k, down to the level
+    /// Pieces of every level for the covered period T: level k covers T / 4^k, down to the level
     /// of one piece per segment.
     [[nodiscard]] double allLevelPieces(double T) const {
         double n = 0.0;
         for (int k = 0; k < kMaxLevels; ++k) {
-            const double nk = totalPieces(std::ldexp(T, -k));
+            const double nk = totalPieces(std::ldexp(T, -kLevelShift * k));
             n += nk;
             if (nk <= static_cast<double>(segments.size())) break;
         }
@@ -335,7 +339,7 @@ struct Family final : FamilyBase {
         if (!(Tc > 0)) return;
         for (int k = 0; k < kMaxLevels; ++k) {
             Level level;
-            if (!buildLevel(std::ldexp(Tc, -k), level)) {
+            if (!buildLevel(std::ldexp(Tc, -kLevelShift * k), level)) {
                 levels.clear();
                 terms = 0;
                 bytes = 0;
@@ -349,7 +353,7 @@ struct Family final : FamilyBase {
         covered = Tc;
     }
 
-    /// The coarsest level that covers period T <= covered (level k covers covered / 2^k).
+    /// The coarsest level that covers period T <= covered (level k covers covered / 4^k).
     [[nodiscard]] const Level& levelFor(double T) const {
         std::size_t k = 0;
         while (k + 1 < levels.size() && T <= levels[k + 1].period) ++k;
