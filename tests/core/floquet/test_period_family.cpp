@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <string>
 
 #include "floquet_cell_cases.h"
 #include "strutt/floquet/floquet.h"
@@ -119,6 +121,45 @@ TEST(PeriodFamily, ASecFiveLineAgreesWithTheReferenceAtThreeTolerances) {
                                   "tol " + std::to_string(tol) + " fm " + std::to_string(fm));
         }
     }
+}
+
+// Seeded random variants of the Sec. 5 preset: epsilon to 0.6, mu to 0.15, contact ratios
+// 1.05 .. 2.95, damping off in some and the 10-state block in others, lines from fm_min =
+// 0.01 .. 3 (periods up to 100, beyond the 96 pieces' reach: those cells are the caller's) at
+// tol 1e-8, 1e-10 and 1e-12. Every answer within both estimates of the reference.
+TEST(PeriodFamily, RandomLinesAgreeWithTheReferenceWithinTheEstimates) {
+    const Scene sec5 = presetScene("liu-parker-sec5");
+    std::mt19937 random(20261225);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int answered = 0;
+    for (int k = 0; k < 40; ++k) {
+        Scene s = sec5;
+        s.mesh.epsilon = 0.6 * u(random);
+        s.friction.mu = 0.15 * u(random);
+        s.friction.beta = s.friction.mu * u(random);
+        s.mesh.contactRatio = 1.05 + 1.9 * u(random);
+        s.mesh.gamma = 0.9 * u(random);
+        s.damping.zeta = 0.05 * u(random);
+        s.effects.translations = k % 5 == 0;
+        s.effects.damping = k % 7 != 0;
+        const double fmMin = std::pow(10.0, -2.0 + 2.5 * u(random));
+        FloquetSettings st;
+        st.tol = k % 3 == 0 ? 1e-8 : k % 3 == 1 ? 1e-10 : 1e-12;
+        const GearPairModel model(s);
+        const PeriodFamily family(model.periodicSystem(1.0, model.defaultBlock()), 1.0 / fmMin, st);
+        for (int i = 0; i < 5; ++i) {
+            const double fm = fmMin + (14.0 - fmMin) * u(random);
+            const auto r = family.summary(1.0 / fm);
+            if (!r) {
+                EXPECT_GT(1.0 / fm, 0.5 * family.coveredPeriod()) << "scene " << k << " fm " << fm;
+                continue;
+            }
+            ++answered;
+            expectWithinEstimates(*r, model.periodicSystem(fm, model.defaultBlock()), st.tol,
+                                  "scene " + std::to_string(k) + " fm " + std::to_string(fm));
+        }
+    }
+    EXPECT_GE(answered, 190);
 }
 
 TEST(PeriodFamily, AnswersOnlyWithinWhatItCovers) {
