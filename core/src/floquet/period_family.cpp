@@ -182,30 +182,30 @@ struct Family final : FamilyBase {
             rate = std::max(s, a / s + bNorm) * hp;
         }
         out.rate = rate;
-        // Row m - 1 of the coefficients: phi_{m-1,k} for k = lo .. lo + size - 1 (top and bottom
-        // blocks), live where kept; only the range between its first and last live entry is held
-        // (a row has up to m d + 1 entries, of which ~5 survive the drop test on the gear model).
-        std::vector<MatDN> top(1), bottom(1), nextTop, nextBottom;
-        std::vector<char> live(1, 1), nextLive;
+        // Row m - 1 of the coefficients: phi_{m-1,k} for k = lo .. hi (its first and last kept
+        // entry; a row has up to m d + 1 entries, of which ~5 survive the drop test on the gear
+        // model), stored at index k - base, live where kept. Two rows' buffers, swapped per order.
+        const std::size_t capacity = static_cast<std::size_t>(kMaxOrder * d + d + 2);
+        std::vector<MatDN> top(capacity), bottom(capacity), nextTop(capacity), nextBottom(capacity);
+        std::vector<char> live(capacity, 0), nextLive(capacity, 0);
         top[0].setZero();
         top[0].template leftCols<D>().setIdentity();
         bottom[0].setZero();
         bottom[0].template rightCols<D>().setIdentity();
-        int lo = 0;
+        live[0] = 1;
+        int lo = 0, hi = 0, base = 0;
+        out.Dm.reserve(kMaxOrder + 1);
         out.Dm.assign(1, MatN::Identity());
         out.norm.assign(1, 1.0);
         out.absSum.assign(1, 1.0);
         out.dropped.assign(1, 0.0);
         MatN sum = MatN::Identity();  // the series at Tc
+        double sumBound = 1.0;        // sum of the terms' max |.|: >= max |sum|
         double tp = 1.0;
         for (int m = 1; m <= kMaxOrder; ++m) {
-            const int hi = lo + static_cast<int>(top.size()) - 1;
             // phi_{m,k1} draws on phi_{m-1,k1-1-j}, j = 0 .. d: k1 in lo + 1 .. hi + 1 + d.
             const int nlo = lo + 1, nhi = hi + 1 + d;
-            const auto size = static_cast<std::size_t>(nhi - nlo + 1);
-            nextTop.resize(size);
-            nextBottom.resize(size);
-            nextLive.assign(size, 0);
+            auto isLive = [&](int k) { return k >= lo && k <= hi && live[static_cast<std::size_t>(k - base)]; };
             tp *= Tc;
             MatN Dm = MatN::Zero();
             double absSum = 0.0, dropped = 0.0;
@@ -213,11 +213,12 @@ struct Family final : FamilyBase {
             for (int k1 = nlo; k1 <= nhi; ++k1) {
                 const int k = k1 - 1;
                 const auto idx = static_cast<std::size_t>(k1 - nlo);
+                nextLive[idx] = 0;
                 MatDN& P = nextTop[idx];
                 MatDN& Q = nextBottom[idx];
                 bool any = false;
-                if (k <= hi && live[static_cast<std::size_t>(k - lo)]) {
-                    const auto o = static_cast<std::size_t>(k - lo);
+                if (isLive(k)) {
+                    const auto o = static_cast<std::size_t>(k - base);
                     P = sh * bottom[o];
                     Q.noalias() = Ah[0] * top[o];
                     Q.noalias() += Bh * bottom[o];
@@ -228,16 +229,17 @@ struct Family final : FamilyBase {
                 }
                 for (int j = 1; j <= d; ++j) {
                     const int kk = k - j;
-                    if (kk < lo || kk > hi || !live[static_cast<std::size_t>(kk - lo)]) continue;
-                    Q.noalias() += Ah[static_cast<std::size_t>(j)] * top[static_cast<std::size_t>(kk - lo)];
+                    if (!isLive(kk)) continue;
+                    Q.noalias() += Ah[static_cast<std::size_t>(j)] * top[static_cast<std::size_t>(kk - base)];
                     any = true;
                 }
                 if (!any) continue;
                 const double inv = 1.0 / k1;
                 P *= inv;
                 Q *= inv;
-                const double infNorm = std::max(P.cwiseAbs().rowwise().sum().maxCoeff(),
-                                                Q.cwiseAbs().rowwise().sum().maxCoeff());
+                const auto absP = P.cwiseAbs().eval();
+                const auto absQ = Q.cwiseAbs().eval();
+                const double infNorm = std::max(absP.rowwise().sum().maxCoeff(), absQ.rowwise().sum().maxCoeff());
                 if (!std::isfinite(infNorm)) return false;
                 if (infNorm * tp <= dropTol) {
                     dropped += infNorm;
@@ -248,7 +250,7 @@ struct Family final : FamilyBase {
                 liveHi = k1;
                 Dm.template topRows<D>() += P;
                 Dm.template bottomRows<D>() += Q;
-                absSum += std::max(P.cwiseAbs().maxCoeff(), Q.cwiseAbs().maxCoeff());
+                absSum += std::max(absP.maxCoeff(), absQ.maxCoeff());
             }
             out.Dm.push_back(Dm);
             out.norm.push_back(Dm.cwiseAbs().maxCoeff());
@@ -257,18 +259,23 @@ struct Family final : FamilyBase {
             sum += tp * Dm;
             const double last = tp * out.norm.back();
             const double previous = tp / Tc * out.norm[out.norm.size() - 2];
-            if (liveLo < 0) return true;  // every further coefficient is zero or dropped
-            if (m >= 2 && last + previous <= kBuildMargin * settings.tol * sum.cwiseAbs().maxCoeff())
-                return true;
-            // Keep the live range of row m only.
-            const auto first = static_cast<std::ptrdiff_t>(liveLo - nlo);
-            const auto count = static_cast<std::ptrdiff_t>(liveHi - liveLo + 1);
-            top.assign(nextTop.begin() + first, nextTop.begin() + first + count);
-            bottom.assign(nextBottom.begin() + first, nextBottom.begin() + first + count);
-            live.assign(nextLive.begin() + first, nextLive.begin() + first + count);
+            sumBound += last;
+            if (liveLo < 0) break;  // every further coefficient is zero or dropped
+            // The stopping test against the cheap bound of max |sum| first (it is an upper one).
+            const double target = kBuildMargin * settings.tol;
+            if (m >= 2 && last + previous <= target * sumBound * (1.0 + 1e-12) &&
+                last + previous <= target * sum.cwiseAbs().maxCoeff())
+                break;
+            if (m == kMaxOrder) return false;
+            top.swap(nextTop);
+            bottom.swap(nextBottom);
+            live.swap(nextLive);
             lo = liveLo;
+            hi = liveHi;
+            base = nlo;
         }
-        return false;
+        out.Dm.shrink_to_fit();
+        return true;
     }
 
     /// Pieces of every level for the covered period T: level k covers T / 4^k, down to the level
