@@ -134,6 +134,11 @@ int runChart(const ChartOptions& o, std::ostream& out) {
     j["evaluations_per_boundary_point"] =
         chart.boundaryPoints > 0 ? static_cast<double>(chart.boundaryEvaluations) / chart.boundaryPoints : 0.0;
     j["narrow_tongue_evaluations"] = chart.narrowEvaluations;
+    if (chart.familyLines > 0)
+        j["line_families"] = {{"lines", chart.familyLines},
+                              {"preparation_seconds", chart.familySeconds},
+                              {"evaluations", chart.familyEvaluations},
+                              {"fallbacks", chart.familyFallbacks}};
     j["boundary_polylines"] = chart.boundaries.size();
     nlohmann::ordered_json regions = nlohmann::ordered_json::array();
     for (const auto& r : chart.regions)

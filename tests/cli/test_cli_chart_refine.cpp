@@ -116,6 +116,31 @@ TEST(CliChartRefine, AutoRowsAreTheDenseRowsWhereComputedAndCarryTheVerdictElsew
               readFile(std::filesystem::path(STRUTT_TEST_DATA_DIR) / "chart_sec5_dense_boundaries.csv"));
 }
 
+// The JSON says how the cells were obtained on lines along fm: 11 lines prepared (one per
+// epsilon), every grid cell and part of the boundary search answered by the lines' period
+// families, none left to the per-cell path on this chart; a chart without an fm axis has no
+// lines and no such key.
+TEST(CliChartRefine, LineFamiliesReportTheirLinesAndEvaluations) {
+    const TempDir dir;
+    const CliResult r = chart(dir, "families", {});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const json j = json::parse(r.out);
+    ASSERT_TRUE(j.contains("line_families")) << r.out;
+    const json& f = j["line_families"];
+    EXPECT_EQ(f["lines"], 11);
+    EXPECT_EQ(f["fallbacks"], 0);
+    const long long evaluations = f["evaluations"], computed = j["computed_cells"],
+                    boundary = j["boundary_evaluations"], narrow = j["narrow_tongue_evaluations"];
+    EXPECT_GT(evaluations, computed);  // the grid and the crossings along fm
+    EXPECT_LE(evaluations, computed + boundary + narrow);
+    EXPECT_GE(f["preparation_seconds"].get<double>(), 0.0);
+
+    const CliResult noFm = runCli({"chart", "--preset", "liu-parker-sec5", "--fm", "11.4", "--x", "mesh.epsilon:0:0.3:5",
+                                   "--y", "friction.mu:0:0.1:3", "--csv", (dir.path() / "nofm.csv").string()});
+    ASSERT_EQ(noFm.exitCode, 0) << noFm.err;
+    EXPECT_FALSE(json::parse(noFm.out).contains("line_families")) << noFm.out;
+}
+
 TEST(CliChartRefine, BadValueIsExit2NamingTheFlagAndTheAllowedValues) {
     const TempDir dir;
     const CliResult r = chart(dir, "bad", {"--refine", "adaptive"});

@@ -537,6 +537,7 @@ StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, 
     if (control.stop.stop_requested()) {
         chart.status = Status::Cancelled;
         chart.message = "cancelled after " + std::to_string(chart.computedCells) + " of " + std::to_string(total) + " cells";
+        eval.reportLines(chart);
         return chart;
     }
     for (const auto& c : chart.cells)
@@ -559,6 +560,7 @@ StabilityChart computeStabilityChart(const Scene& scene, const ChartSpec& spec, 
             chart.message = "cancelled during boundary refinement";
         }
     }
+    eval.reportLines(chart);
     return chart;
 }
 

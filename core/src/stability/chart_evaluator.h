@@ -8,6 +8,8 @@
 // asked first. Not installed.
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -116,8 +118,12 @@ class ChartEvaluator {
             const ChartAxis& other = m_spec.x.isFm() ? m_spec.y : m_spec.x;
             const ChartAxis& fm = m_spec.x.isFm() ? m_spec.x : m_spec.y;
             const double ov = other.value(index);
+            const auto start = std::chrono::steady_clock::now();
             cl->model = m_spec.x.isFm() ? lineModel(0.0, ov) : lineModel(ov, 0.0);
             if (cl->model) cl->family = lineFamily(*cl->model, std::min(fm.min, fm.max), m_spec.settings, m_lineCount);
+            m_preparedLines.fetch_add(1);
+            m_preparationNanoseconds.fetch_add(
+                std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
             m_lines[l] = std::move(cl);
         });
         return m_lines[l].get();
@@ -126,7 +132,21 @@ class ChartEvaluator {
     /// One cell of a line (or of no line: null), from the line's family where it answers.
     [[nodiscard]] ChartCell evaluate(double x, double y, const ChartLine* line) const {
         if (line == nullptr || !line->model) return evaluate(x, y, static_cast<const GearPairModel*>(nullptr));
-        return evaluateOnLine(*line->model, line->family ? &*line->family : nullptr, fmAt(x, y), m_spec.settings);
+        if (line->family)
+            if (const auto r = line->family->summary(1.0 / fmAt(x, y))) {
+                m_familyAnswers.fetch_add(1, std::memory_order_relaxed);
+                return cellOf(*r);
+            }
+        m_familyFallbacks.fetch_add(1, std::memory_order_relaxed);
+        return evaluateOnLine(*line->model, nullptr, fmAt(x, y), m_spec.settings);
+    }
+
+    /// What the lines did so far (StabilityChart::family*).
+    void reportLines(StabilityChart& chart) const {
+        chart.familyLines = m_preparedLines.load();
+        chart.familySeconds = 1e-9 * static_cast<double>(m_preparationNanoseconds.load());
+        chart.familyEvaluations = m_familyAnswers.load();
+        chart.familyFallbacks = m_familyFallbacks.load();
     }
 
     /// One cell; model may be a cached GearPairModel of the same non-fm coordinates.
@@ -157,6 +177,8 @@ class ChartEvaluator {
     int m_lineCount = 0;
     mutable std::vector<std::unique_ptr<ChartLine>> m_lines;
     mutable std::vector<std::once_flag> m_lineOnce;
+    mutable std::atomic<int> m_preparedLines{0};
+    mutable std::atomic<long long> m_preparationNanoseconds{0}, m_familyAnswers{0}, m_familyFallbacks{0};
 };
 
 }  // namespace strutt::detail

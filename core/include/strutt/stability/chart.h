@@ -149,6 +149,14 @@ struct StabilityChart {
     long long boundaryEvaluations = 0;  ///< extra evaluations of the grid crossings
     int boundaryPoints = 0;              ///< grid crossings located (edges with a verdict change)
     long long narrowEvaluations = 0;     ///< extra evaluations of the narrow-tongue probe
+    /// Lines along fm (an fm axis on a gear pair): the lines prepared (GearPairModel and
+    /// PeriodFamily, docs/model.md "Chart lines along fm"), their preparation time summed over
+    /// the threads, and the evaluations on lines (grid, refinement, boundary search along fm,
+    /// probe) that the line's family answered or left to the per-cell path.
+    int familyLines = 0;
+    double familySeconds = 0.0;
+    long long familyEvaluations = 0;
+    long long familyFallbacks = 0;
 
     [[nodiscard]] const ChartCell& at(int ix, int iy) const {
         return cells[static_cast<std::size_t>(iy * x.count + ix)];
