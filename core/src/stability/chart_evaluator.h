@@ -65,12 +65,18 @@ inline std::optional<PeriodFamily> lineFamily(const GearPairModel& model, double
     }
 }
 
-/// A cell of a line along fm: from the line's family where it answers (period 1 / fm), else
-/// evaluateCell on the model's system at fm.
+/// The cell at fm from a line's family (period 1 / fm); nullopt where it does not answer.
+inline std::optional<ChartCell> familyCell(const PeriodFamily* family, double fm) {
+    if (family == nullptr) return std::nullopt;
+    const auto r = family->summary(1.0 / fm);
+    return r ? std::optional<ChartCell>(cellOf(*r)) : std::nullopt;
+}
+
+/// A cell of a line along fm: from the line's family where it answers, else evaluateCell on the
+/// model's system at fm.
 inline ChartCell evaluateOnLine(const GearPairModel& model, const PeriodFamily* family, double fm,
                                 const FloquetSettings& settings) {
-    if (family != nullptr)
-        if (const auto r = family->summary(1.0 / fm)) return cellOf(*r);
+    if (auto c = familyCell(family, fm)) return *c;
     return evaluateCell([&] { return model.periodicSystem(fm, model.defaultBlock()); }, settings);
 }
 
@@ -132,13 +138,13 @@ class ChartEvaluator {
     /// One cell of a line (or of no line: null), from the line's family where it answers.
     [[nodiscard]] ChartCell evaluate(double x, double y, const ChartLine* line) const {
         if (line == nullptr || !line->model) return evaluate(x, y, static_cast<const GearPairModel*>(nullptr));
-        if (line->family)
-            if (const auto r = line->family->summary(1.0 / fmAt(x, y))) {
-                m_familyAnswers.fetch_add(1, std::memory_order_relaxed);
-                return cellOf(*r);
-            }
+        const double fm = fmAt(x, y);
+        if (auto c = familyCell(line->family ? &*line->family : nullptr, fm)) {
+            m_familyAnswers.fetch_add(1, std::memory_order_relaxed);
+            return *c;
+        }
         m_familyFallbacks.fetch_add(1, std::memory_order_relaxed);
-        return evaluateOnLine(*line->model, nullptr, fmAt(x, y), m_spec.settings);
+        return evaluateOnLine(*line->model, nullptr, fm, m_spec.settings);
     }
 
     /// What the lines did so far (StabilityChart::family*).
