@@ -162,6 +162,36 @@ TEST(PeriodFamily, RandomLinesAgreeWithTheReferenceWithinTheEstimates) {
     EXPECT_GE(answered, 190);
 }
 
+// Stiff bearings (k x 1e4, docs/hard-cases.md): the balancing scale grows ~100x, so 96 pieces
+// cover only fm >= ~1.9 of the line; within that, the answers agree with the Runge-Kutta
+// reference (ARKODE, independent of the series) within both estimates, with status ok.
+TEST(PeriodFamily, StiffBearingsAgreeWithTheRungeKuttaReference) {
+    Scene s = presetScene("liu-parker-sec5");
+    for (GearBody* b : {&s.pinion, &s.gear}) {
+        b->kx *= 1e4;
+        b->ky *= 1e4;
+    }
+    const GearPairModel model(s);
+    FloquetSettings st;
+    st.tol = 1e-8;
+    const PeriodFamily family(model.periodicSystem(1.0, model.defaultBlock()), 1.0, st);
+    EXPECT_EQ(family.pieces(), PeriodFamily::maxPieces());
+    EXPECT_LT(family.coveredPeriod(), 1.0);
+    EXPECT_GT(family.coveredPeriod(), 0.25);
+    FloquetSettings ref;
+    ref.method = Method::Reference;
+    ref.tol = 1e-10;
+    for (double fm : {4.0, 7.0, 11.4}) {
+        const auto r = family.summary(1.0 / fm);
+        ASSERT_TRUE(r.has_value()) << "fm " << fm;
+        ASSERT_EQ(r->status, Status::Ok) << "fm " << fm;
+        const FloquetResult x = computeFloquet(model.periodicSystem(fm, model.defaultBlock()), ref);
+        const double e = r->errorEstimate / std::exp(r->logSpectralRadius) + x.errorEstimate / std::exp(x.logSpectralRadius);
+        EXPECT_LE(std::abs(r->logSpectralRadius - x.logSpectralRadius), e) << "fm " << fm;
+        EXPECT_LE(r->monodromyError, st.tol) << "fm " << fm;
+    }
+}
+
 TEST(PeriodFamily, AnswersOnlyWithinWhatItCovers) {
     const GearPairModel model(presetScene("liu-parker-sec5"));
     const PeriodicSystem unit = model.periodicSystem(1.0, model.defaultBlock());
