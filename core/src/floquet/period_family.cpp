@@ -14,10 +14,15 @@
 // The preparation keeps m up to where the series at the longest covered period has converged
 // 1000x below the tolerance, and drops a coefficient phi_{m,k} whose ||.||_inf T^m is below
 // 1e-6 tol e^(-theta) at that period (on the gear model the coefficients with several factors
-// of the small friction and stiffness slopes F_j, j >= 1: ~8 of each order's m d + 1 are kept).
+// of the small friction and stiffness slopes F_j, j >= 1: ~5, at most 7, of each order's m d + 1
+// are kept).
 // A dropped coefficient changes the computed transition by the solution of dE/dv = T F E + its
 // derivative, so ||E(1)||_inf <= e^(T max ||F||_inf) T^m ||phi_{m,k}||_inf (variation of
 // constants; int_0^1 k v^(k-1) dv = 1): that bound is part of each cell's estimate.
+//
+// Levels: level k holds the pieces for the periods up to covered / 4^k, ceil(||G|| h T_k / theta)
+// per segment, down to one piece per segment (the Sec. 5 line fm 1 .. 13: 8 and 3 pieces); a cell
+// takes the coarsest level that covers its period.
 //
 // A cell at period T then sums each piece's series to the tolerance (the Taylor kernel's stopping
 // test and seriesError, floquet_methods.cpp), multiplies the pieces with computeMonodromy's
