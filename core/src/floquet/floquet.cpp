@@ -108,10 +108,6 @@ double productWork(const PeriodicSystem& system, double s, const FloquetSettings
     return n;
 }
 
-using detail::kMaxRetries;
-using detail::kStepsWithinTol;
-using detail::kStepTolFloor;
-
 std::string sci(double v) {
     std::ostringstream os;
     os.precision(2);
@@ -152,7 +148,7 @@ Monodromy computeMonodromy(const PeriodicSystem& system, const FloquetSettings& 
         // Long periods: N sub-steps each within tol would sum to N tol; ask each for less.
         FloquetSettings step = settings;
         const double work = method == Method::Expm ? productWork(system, s, settings) : 0.0;
-        if (work > kStepsWithinTol) step.tol = std::max(settings.tol * kStepsWithinTol / work, kStepTolFloor);
+        step.tol = detail::stepTolerance(settings.tol, work);
         auto pass = [&](const FloquetSettings& st) {
             detail::ScaledProduct product(system.stateSize());
             out.status = Status::Ok;
@@ -168,22 +164,13 @@ Monodromy computeMonodromy(const PeriodicSystem& system, const FloquetSettings& 
             out.errorEstimate = product.relError();
         };
         pass(step);
-        // The growth of the partial products amplifies the sub-step errors by a factor the
-        // a-priori split cannot know: when the sum misses tol (expm), up to two more passes with
-        // the sub-step tolerance scaled by the miss (at most three times the work;
-        // estimateMonodromyWork counts one pass). Useless once the sub-steps are at round-off:
+        // Up to two more passes while the sum misses tol (at most three times the work;
+        // estimateMonodromyWork counts one pass); useless once the sub-steps are at round-off:
         // then not-converged.
-        // Not for tolerances near round-off (tol <= 1e3 eps: a tighter series cannot help), and
-        // a second retry only when the first halved the estimate.
-        double previous = std::numeric_limits<double>::infinity();
-        for (int retry = 0; retry < kMaxRetries && settings.tol > 1e3 * detail::kEps && !(out.errorEstimate <= settings.tol) &&
-                            step.tol > kStepTolFloor && std::isfinite(out.errorEstimate) &&
-                            out.errorEstimate < 0.5 * previous;
-             ++retry) {
-            previous = out.errorEstimate;
-            step.tol = std::max(step.tol * 0.25 * settings.tol / out.errorEstimate, kStepTolFloor);
+        detail::retryWhileMissingTol(settings.tol, step.tol, out.errorEstimate, [&] {
             pass(step);
-        }
+            return true;
+        });
         out.method = method;
     }
     if (!out.phi.allFinite()) {

@@ -29,6 +29,7 @@
 #include <stdexcept>
 
 #include "floquet/cell_analysis.h"
+#include "floquet/fixed_system.h"
 #include "floquet/floquet_kernels.h"
 #include "strutt/floquet/floquet.h"
 
@@ -37,105 +38,22 @@ namespace {
 
 using detail::kEps;
 
-constexpr int kMaxSegments = 32;
-constexpr int kMaxDegree = 7;  // deg + 1 <= blockTaylor's fixed ring
-
-template <int D>
-struct FixedSegment {
-    using MatD = Eigen::Matrix<double, D, D>;
-    double h = 0.0;
-    int deg = 0;
-    bool constant = true;
-    std::array<MatD, kMaxDegree + 1> A;
-    std::array<double, kMaxDegree + 1> norms{};  ///< ||A_j||_inf, as balancedNormBound forms it
-    double maxA0 = 0.0;                          ///< max |A_0 (i, j)|
-};
-
-template <int D>
-struct FixedSystem {
-    Eigen::Matrix<double, D, D> B;
-    double bNorm = 0.0;  ///< ||B||_inf
-    double bMax = 0.0;   ///< max |B(i, j)|
-    double s = 1.0;      ///< balanceScale
-    int count = 0;
-    std::array<FixedSegment<D>, kMaxSegments> segs;
-
-    /// balancedNormBound(seg, B, s, h), from the stored norms (same arithmetic).
-    [[nodiscard]] double normBound(const FixedSegment<D>& g, double h) const {
-        double a = 0.0, hp = 1.0;
-        for (int j = 0; j <= g.deg; ++j) {
-            a += g.norms[static_cast<std::size_t>(j)] * hp;
-            hp *= h;
-        }
-        return std::max(s, a / s + bNorm);
-    }
-};
-
-/// Copies the system into fixed storage; false when it does not fit (then the reference runs).
-template <int D>
-bool load(const PeriodicSystem& system, FixedSystem<D>& fs) {
-    if (system.dofs != D || system.B.rows() != D || system.B.cols() != D ||
-        system.segments.size() > static_cast<std::size_t>(kMaxSegments) || system.segments.empty())
-        return false;
-    fs.B = system.B;
-    fs.bNorm = system.B.cwiseAbs().rowwise().sum().maxCoeff();
-    fs.bMax = system.B.cwiseAbs().maxCoeff();
-    double acc = 0.0;
-    fs.count = static_cast<int>(system.segments.size());
-    for (int i = 0; i < fs.count; ++i) {
-        const PolySegment& seg = system.segments[static_cast<std::size_t>(i)];
-        FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
-        if (seg.A.empty() || seg.degree() > kMaxDegree) return false;
-        g.h = seg.h;
-        g.deg = seg.degree();
-        g.constant = seg.isConstant();
-        for (int j = 0; j <= g.deg; ++j) {
-            const Eigen::MatrixXd& Aj = seg.A[static_cast<std::size_t>(j)];
-            if (Aj.rows() != D || Aj.cols() != D) return false;
-            g.A[static_cast<std::size_t>(j)] = Aj;
-            g.norms[static_cast<std::size_t>(j)] = Aj.cwiseAbs().rowwise().sum().maxCoeff();
-        }
-        g.maxA0 = seg.A[0].cwiseAbs().maxCoeff();
-        acc = std::max(acc, g.norms[0]);  // balanceScale
-    }
-    const double s = std::sqrt(acc);
-    fs.s = s > 0 && std::isfinite(s) ? s : 1.0;
-    return true;
-}
-
-/// segmentWork (Expm) of a segment over a length h, from the fixed data.
-template <int D>
-double segmentWork(const FixedSystem<D>& fs, const FixedSegment<D>& g, double h, double theta) {
-    if (g.constant) {  // constantExponentialWork
-        double maxCoeff = std::max(fs.s, g.maxA0 / fs.s);
-        maxCoeff = std::max(maxCoeff, fs.bMax);
-        const double rho = maxCoeff * 2.0 * static_cast<double>(D);
-        const double pieces = rho * h / detail::kExpmStepNorm;
-        if (!(pieces <= detail::kMaxLinearPieces))
-            return std::isfinite(pieces) ? std::ceil(std::log2(pieces)) + 1.0 : 1e300;
-        return std::max(1.0, std::ceil(pieces));
-    }
-    const double x = fs.normBound(g, h) * h / theta;  // subStepCount
-    return std::isfinite(x) ? std::max(1.0, std::ceil(x)) : 1e300;
-}
-
 /// computeMonodromy (Expm) on the fixed system; work = its productWork.
 template <int D>
-detail::FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetSettings& settings,
+detail::FixedMonodromy<2 * D> monodromy(const detail::FixedSystem<D>& fs, const FloquetSettings& settings,
                                 double work) {
     constexpr int N = 2 * D;
     using MatN = Eigen::Matrix<double, N, N>;
-    using Coeffs = std::array<Eigen::Matrix<double, D, D>, kMaxDegree + 1>;
+    using Coeffs = std::array<Eigen::Matrix<double, D, D>, detail::kMaxDegree + 1>;
     FloquetSettings step = settings;
-    if (work > detail::kStepsWithinTol)
-        step.tol = std::max(settings.tol * detail::kStepsWithinTol / work, detail::kStepTolFloor);
+    step.tol = detail::stepTolerance(settings.tol, work);
     detail::FixedMonodromy<N> out;
     Coeffs shifted;
     auto pass = [&](const FloquetSettings& st) {
         detail::FixedProduct<N> product;
         out.status = Status::Ok;
         for (int i = 0; i < fs.count; ++i) {
-            const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
+            const detail::FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
             detail::FixedTransition<N> t;
             if (g.constant) {
                 MatN G = MatN::Zero();
@@ -156,17 +74,10 @@ detail::FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetS
         out.errorEstimate = product.relError;
     };
     pass(step);
-    // computeMonodromy's retries, same conditions.
-    double previous = std::numeric_limits<double>::infinity();
-    for (int retry = 0; retry < detail::kMaxRetries && settings.tol > 1e3 * kEps &&
-                        !(out.errorEstimate <= settings.tol) && step.tol > detail::kStepTolFloor &&
-                        std::isfinite(out.errorEstimate) && out.errorEstimate < 0.5 * previous;
-         ++retry) {
-        previous = out.errorEstimate;
-        step.tol =
-            std::max(step.tol * 0.25 * settings.tol / out.errorEstimate, detail::kStepTolFloor);
+    detail::retryWhileMissingTol(settings.tol, step.tol, out.errorEstimate, [&] {
         pass(step);
-    }
+        return true;
+    });
     if (!out.phi.allFinite())
         out.status = Status::Failed;
     else if (out.status != Status::NotConverged && !(out.errorEstimate <= settings.tol))
@@ -177,26 +88,13 @@ detail::FixedMonodromy<2 * D> monodromy(const FixedSystem<D>& fs, const FloquetS
 template <int D>
 std::optional<FloquetSummary> fastSummary(const PeriodicSystem& system,
                                           const FloquetSettings& settings) {
-    FixedSystem<D> fs;
-    if (!load(system, fs)) return std::nullopt;
+    detail::FixedSystem<D> fs;
+    if (!detail::load(system, fs)) return std::nullopt;
     FloquetSettings cell = settings;  // the sub-step norm for the tolerance, unless one is set
-    if (!(settings.maxStepNorm > 0)) cell.maxStepNorm = detail::cellTaylorStepNorm(settings.tol);
-    // estimateMonodromyWork: the period's product, and the factored product the split path
-    // may need (segments cut to ||G'|| h <= 2, at most 1e5 pieces each).
-    const double theta = cell.maxStepNorm;
-    double work = 0.0, split = 0.0;
-    for (int i = 0; i < fs.count; ++i) {
-        const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
-        work += segmentWork(fs, g, g.h, theta);
-    }
-    for (int i = 0; i < fs.count; ++i) {
-        const FixedSegment<D>& g = fs.segs[static_cast<std::size_t>(i)];
-        const double x = fs.normBound(g, g.h) * g.h / 2.0;
-        const double k = std::isfinite(x) ? std::clamp(std::ceil(x), 1.0, 1e5) : 1e5;
-        split += k * segmentWork(fs, g, g.h / k, theta);
-    }
-    if (!(work + split <= settings.maxSteps)) return detail::failedSummary();
-    return detail::analyzeCell<2 * D>(monodromy(fs, cell, work), system.period);
+    cell.maxStepNorm = detail::cellStepNorm(settings);
+    const detail::FixedWork work = detail::monodromyWork(fs, cell.maxStepNorm);
+    if (!(work.product + work.split <= settings.maxSteps)) return detail::failedSummary();
+    return detail::analyzeCell<2 * D>(monodromy(fs, cell, work.product), system.period);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Internals shared by the monodromy methods. Not installed.
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -28,6 +29,10 @@ inline double cellTaylorStepNorm(double tol) {
     const double theta = std::log(tol / (1000.0 * kEps));
     return theta > 8.0 ? 8.0 : theta > kTaylorStepNorm ? theta : kTaylorStepNorm;
 }
+/// The chart cells' sub-step norm: settings.maxStepNorm when set, else cellTaylorStepNorm(tol).
+inline double cellStepNorm(const FloquetSettings& settings) {
+    return settings.maxStepNorm > 0 ? settings.maxStepNorm : cellTaylorStepNorm(settings.tol);
+}
 constexpr double kExpmStepNorm = 300.0;  ///< keep exp(G h) far from overflow
 /// More pieces than this are formed by repeated squaring (exp(G h) = exp(G h / 2^k)^(2^k)):
 /// the cost is then log2 of the period, not the period (slow speeds).
@@ -39,6 +44,30 @@ constexpr int kMaxLinearPieces = 16;
 constexpr double kStepsWithinTol = 64.0;
 constexpr double kStepTolFloor = 0.05 * kEps;  // below it a series only adds terms
 constexpr int kMaxRetries = 2;
+
+/// The tolerance each of `steps` sub-steps (or pieces) of a period is asked for, so that their
+/// sum still meets tol (see kStepsWithinTol).
+inline double stepTolerance(double tol, double steps) {
+    return steps > kStepsWithinTol ? std::max(tol * kStepsWithinTol / steps, kStepTolFloor) : tol;
+}
+
+/// computeMonodromy's retries (Expm): the growth of the partial products amplifies the sub-step
+/// errors by a factor the a-priori split cannot know, so while the product's estimate misses
+/// tol, up to kMaxRetries more passes, each with the step tolerance cut by 0.25 tol / estimate.
+/// Not for tolerances near round-off (tol <= 1e3 eps: a tighter series cannot help), and a
+/// second retry only when the first halved the estimate. pass() runs one pass with stepTol and
+/// updates estimate; it returns false to stop.
+template <class Pass>
+void retryWhileMissingTol(double tol, double& stepTol, const double& estimate, Pass&& pass) {
+    double previous = std::numeric_limits<double>::infinity();
+    for (int retry = 0; retry < kMaxRetries && tol > 1e3 * kEps && !(estimate <= tol) &&
+                        stepTol > kStepTolFloor && std::isfinite(estimate) && estimate < 0.5 * previous;
+         ++retry) {
+        previous = estimate;
+        stepTol = std::max(stepTol * 0.25 * tol / estimate, kStepTolFloor);
+        if (!pass()) return;
+    }
+}
 
 /// Relative tail and round-off estimate of a series that stopped at term magnitudes
 /// last (index k) and previous (k - 1), with sum of term magnitudes sumAbs.

@@ -34,9 +34,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "floquet/cell_analysis.h"
+#include "floquet/fixed_system.h"
 #include "floquet/floquet_internal.h"
 #include "floquet/floquet_kernels.h"
 
@@ -46,7 +48,7 @@ namespace {
 using detail::kEps;
 
 constexpr int kMaxOrder = 64;     ///< D_m stored for m <= kMaxOrder
-constexpr int kMaxDegree = 7;     ///< stiffness polynomial degree of a segment
+using detail::kMaxDegree;         ///< stiffness polynomial degree of a segment (fixed_system.h)
 constexpr double kBuildMargin = 1e-3;  ///< the prepared series converge this far below tol
 constexpr double kDropFactor = 1e-6;   ///< dropped coefficients: below this x tol x e^-theta
 /// Level k covers covered / 4^k: a quarter of the period per level keeps the preparation at
@@ -54,11 +56,6 @@ constexpr double kDropFactor = 1e-6;   ///< dropped coefficients: below this x t
 /// (Sec. 5, fm 1 .. 13: 8 and 3 pieces; with halving 8, 4, 3 and 30 % more preparation).
 constexpr int kLevelShift = 2;
 constexpr int kMaxLevels = 24;
-
-/// Sub-step norm of the cells (computeFloquetSummary's rule).
-double cellTheta(const FloquetSettings& settings) {
-    return settings.maxStepNorm > 0 ? settings.maxStepNorm : detail::cellTaylorStepNorm(settings.tol);
-}
 
 struct FamilyBase {
     virtual ~FamilyBase() = default;
@@ -84,21 +81,11 @@ struct Family final : FamilyBase {
         double rate = 0.0;             ///< bound of ||T F(v)||_inf / T over the piece
     };
 
-    /// One segment of the unit system in the cells' data (floquet_cell.cpp's FixedSegment).
-    struct Segment {
-        double h = 0.0;
-        int deg = 0;
-        bool constant = true;
-        std::array<MatD, kMaxDegree + 1> A;
-        double normBound = 0.0;  ///< balancedNormBound over the segment (T-independent)
-        double maxA0 = 0.0;
-    };
+    using Segment = detail::FixedSegment<D>;
 
     FloquetSettings settings;
     double theta = 3.0;
-    MatD B;
-    double s = 1.0, bNorm = 0.0, bMax = 0.0;
-    std::vector<Segment> segments;
+    detail::FixedSystem<D> fs;  ///< the unit-period system (h_i, A_ij, B, s and the norms)
     /// The pieces of one level, in time order, for the periods up to `period`.
     struct Level {
         double period = 0.0;
@@ -106,70 +93,21 @@ struct Family final : FamilyBase {
     };
     std::vector<Level> levels;  ///< periods covered / 4^k, k = 0, 1, ..: finest first
 
-    /// Loads and checks the unit system; false when the family cannot take it.
-    bool load(const PeriodicSystem& unit) {
-        if (unit.dofs != D || unit.B.rows() != D || unit.B.cols() != D || unit.segments.empty() ||
-            !unit.B.allFinite())
-            return false;
-        B = unit.B;
-        bNorm = B.cwiseAbs().rowwise().sum().maxCoeff();
-        bMax = B.cwiseAbs().maxCoeff();
-        double acc = 0.0;
-        for (const PolySegment& seg : unit.segments) {
-            if (seg.A.empty() || seg.degree() > kMaxDegree || !(seg.h > 0) || !std::isfinite(seg.h))
-                return false;
-            Segment g;
-            g.h = seg.h;
-            g.deg = seg.degree();
-            g.constant = seg.isConstant();
-            for (int j = 0; j <= g.deg; ++j) {
-                const Eigen::MatrixXd& Aj = seg.A[static_cast<std::size_t>(j)];
-                if (Aj.rows() != D || Aj.cols() != D || !Aj.allFinite()) return false;
-                g.A[static_cast<std::size_t>(j)] = Aj;
-            }
-            g.maxA0 = seg.A[0].cwiseAbs().maxCoeff();
-            acc = std::max(acc, seg.A[0].cwiseAbs().rowwise().sum().maxCoeff());  // balanceScale
-            segments.push_back(g);
-        }
-        const double sc = std::sqrt(acc);
-        s = sc > 0 && std::isfinite(sc) ? sc : 1.0;
-        for (Segment& g : segments) {  // balancedNormBound(seg, B, s, h)
-            double a = 0.0, hp = 1.0;
-            for (int j = 0; j <= g.deg; ++j) {
-                a += g.A[static_cast<std::size_t>(j)].cwiseAbs().rowwise().sum().maxCoeff() * hp;
-                hp *= g.h;
-            }
-            g.normBound = std::max(s, a / s + bNorm);
-        }
-        return true;
+    /// The segments of the unit system.
+    [[nodiscard]] std::span<const Segment> segments() const {
+        return {fs.segs.data(), static_cast<std::size_t>(fs.count)};
     }
 
     /// The pieces of segment g at period T: ceil(||G|| h T / theta), at least 1.
     [[nodiscard]] double piecesAt(const Segment& g, double T) const {
-        const double x = g.normBound * g.h * T / theta;
+        const double x = fs.normBound(g, g.h) * g.h * T / theta;
         return std::isfinite(x) ? std::max(1.0, std::ceil(x)) : 1e300;
     }
 
     [[nodiscard]] double totalPieces(double T) const {
         double n = 0.0;
-        for (const Segment& g : segments) n += piecesAt(g, T);
+        for (const Segment& g : segments()) n += piecesAt(g, T);
         return n;
-    }
-
-    /// segmentWork of computeFloquetSummary for the segment at period T over a length h T
-    /// (the same formulas on the unit data: ||A_j|| (h T)^j T^-j = ||A_j|| h^j).
-    [[nodiscard]] double segmentWork(const Segment& g, double hT) const {
-        if (g.constant) {
-            double maxCoeff = std::max(s, g.maxA0 / s);
-            maxCoeff = std::max(maxCoeff, bMax);
-            const double rho = maxCoeff * 2.0 * static_cast<double>(D);
-            const double p = rho * hT / detail::kExpmStepNorm;
-            if (!(p <= detail::kMaxLinearPieces))
-                return std::isfinite(p) ? std::ceil(std::log2(p)) + 1.0 : 1e300;
-            return std::max(1.0, std::ceil(p));
-        }
-        const double x = g.normBound * hT / theta;
-        return std::isfinite(x) ? std::max(1.0, std::ceil(x)) : 1e300;
     }
 
     /// The D_m of one piece, prepared to period Tc; false when its series does not converge
@@ -177,14 +115,15 @@ struct Family final : FamilyBase {
     bool build(const std::array<MatD, kMaxDegree + 1>& At, int d, double hp, double Tc, double dropTol,
                Piece& out) const {
         std::array<MatD, kMaxDegree + 1> Ah;
+        const double s = fs.s;
         for (int j = 0; j <= d; ++j) Ah[static_cast<std::size_t>(j)] = -(hp / s) * At[static_cast<std::size_t>(j)];
-        const MatD Bh = -hp * B;
+        const MatD Bh = -hp * fs.B;
         const double sh = s * hp;
         double rate = 0.0;  // ||F||_inf bound: max(s hp, hp (sum_j ||At_j|| / s + ||B||))
         {
             double a = 0.0;
             for (int j = 0; j <= d; ++j) a += At[static_cast<std::size_t>(j)].cwiseAbs().rowwise().sum().maxCoeff();
-            rate = std::max(s, a / s + bNorm) * hp;
+            rate = std::max(s, a / s + fs.bNorm) * hp;
         }
         out.rate = rate;
         // Row m - 1 of the coefficients: phi_{m-1,k} for k = lo .. hi (its first and last kept
@@ -290,7 +229,7 @@ struct Family final : FamilyBase {
         for (int k = 0; k < kMaxLevels; ++k) {
             const double nk = totalPieces(std::ldexp(T, -kLevelShift * k));
             n += nk;
-            if (nk <= static_cast<double>(segments.size())) break;
+            if (nk <= static_cast<double>(fs.count)) break;
         }
         return n;
     }
@@ -300,14 +239,14 @@ struct Family final : FamilyBase {
         level.period = Tk;
         double thetaK = 0.0;
         std::vector<int> counts;
-        for (const Segment& g : segments) {
+        for (const Segment& g : segments()) {
             counts.push_back(static_cast<int>(piecesAt(g, Tk)));
-            thetaK = std::max(thetaK, g.normBound * g.h / counts.back() * Tk);
+            thetaK = std::max(thetaK, fs.normBound(g, g.h) * g.h / counts.back() * Tk);
         }
         const double dropTol = kDropFactor * settings.tol * std::exp(-thetaK);
         std::array<MatD, kMaxDegree + 1> shifted, At;
-        for (std::size_t i = 0; i < segments.size(); ++i) {
-            const Segment& g = segments[i];
+        for (std::size_t i = 0; i < counts.size(); ++i) {
+            const Segment& g = fs.segs[i];
             const double hp = g.h / counts[i];
             for (int q = 0; q < counts[i]; ++q) {
                 const double tau0 = q * hp;
@@ -330,13 +269,13 @@ struct Family final : FamilyBase {
 
     /// Prepares the levels for periods up to maxPeriod (fewer when they do not fit).
     void prepare(double maxPeriod, std::size_t byteBudget) {
-        theta = cellTheta(settings);
+        theta = detail::cellStepNorm(settings);
         // The finest level at most maxPieces(), all levels together as many as the budget holds
         // at kMaxOrder + 1 terms each.
         constexpr std::size_t kPieceBytes = (kMaxOrder + 1) * (sizeof(MatN) + 3 * sizeof(double));
         const double cap = static_cast<double>(PeriodFamily::maxPieces());
         const double capAll = static_cast<double>(byteBudget / kPieceBytes);
-        if (capAll < static_cast<double>(segments.size())) return;
+        if (capAll < static_cast<double>(fs.count)) return;
         auto fits = [&](double T) { return totalPieces(T) <= cap && allLevelPieces(T) <= capAll; };
         double Tc = maxPeriod;
         if (!fits(Tc)) {
@@ -357,7 +296,7 @@ struct Family final : FamilyBase {
                 bytes = 0;
                 return;
             }
-            const bool last = level.parts.size() <= segments.size();
+            const bool last = level.parts.size() <= static_cast<std::size_t>(fs.count);
             levels.push_back(std::move(level));
             if (last) break;
         }
@@ -421,35 +360,20 @@ struct Family final : FamilyBase {
 
     [[nodiscard]] std::optional<FloquetSummary> summary(double T) const override {
         if (!(T > 0) || !(T <= covered)) return std::nullopt;
-        // computeFloquetSummary's work bound (estimateMonodromyWork), so that a cell the fast path
+        // computeFloquetSummary's work bound of the system at T, so that a cell the fast path
         // refuses is refused here too.
-        double work = 0.0, split = 0.0;
-        for (const Segment& g : segments) work += segmentWork(g, g.h * T);
-        for (const Segment& g : segments) {
-            const double x = g.normBound * g.h * T / 2.0;
-            const double k = std::isfinite(x) ? std::clamp(std::ceil(x), 1.0, 1e5) : 1e5;
-            split += k * segmentWork(g, g.h * T / k);
-        }
-        if (!(work + split <= settings.maxSteps)) return detail::failedSummary();
-        // computeMonodromy's per-step tolerance for a product of many steps, and its retries
-        // with a tighter one while the product's estimate misses tol (same conditions); where
+        const detail::FixedWork work = detail::monodromyWork(fs, theta, T);
+        if (!(work.product + work.split <= settings.maxSteps)) return detail::failedSummary();
+        // computeMonodromy's per-step tolerance for the level's pieces and its retries; where
         // they do not reach tol the cell is left to the caller's path, which reports that.
         const Level& level = levelFor(T);
-        const double n = static_cast<double>(level.parts.size());
-        double stepTol = n > detail::kStepsWithinTol
-                             ? std::max(settings.tol * detail::kStepsWithinTol / n, detail::kStepTolFloor)
-                             : settings.tol;
+        double stepTol = detail::stepTolerance(settings.tol, static_cast<double>(level.parts.size()));
         detail::FixedMonodromy<N> mono;
-        double previous = std::numeric_limits<double>::infinity();
-        for (int pass = 0;; ++pass) {
-            if (!product(level, T, stepTol, mono)) return std::nullopt;
-            if (mono.errorEstimate <= settings.tol) break;
-            if (pass == detail::kMaxRetries || !(settings.tol > 1e3 * kEps) || !(stepTol > detail::kStepTolFloor) ||
-                !std::isfinite(mono.errorEstimate) || !(mono.errorEstimate < 0.5 * previous))
-                return std::nullopt;
-            previous = mono.errorEstimate;
-            stepTol = std::max(stepTol * 0.25 * settings.tol / mono.errorEstimate, detail::kStepTolFloor);
-        }
+        bool ok = product(level, T, stepTol, mono);
+        if (ok)
+            detail::retryWhileMissingTol(settings.tol, stepTol, mono.errorEstimate,
+                                         [&] { return ok = product(level, T, stepTol, mono); });
+        if (!ok || !(mono.errorEstimate <= settings.tol)) return std::nullopt;
         return detail::analyzeCell<N>(mono, T);
     }
 };
@@ -459,7 +383,7 @@ std::unique_ptr<FamilyBase> makeFamily(const PeriodicSystem& unit, double maxPer
                                        const FloquetSettings& settings, std::size_t byteBudget) {
     auto f = std::make_unique<Family<D>>();
     f->settings = settings;
-    if (f->load(unit)) f->prepare(maxPeriod, byteBudget);
+    if (detail::load(unit, f->fs)) f->prepare(maxPeriod, byteBudget);
     return f;
 }
 

@@ -243,7 +243,6 @@ std::vector<NarrowTongue> probeNarrow(const StabilityChart& chart, const Evaluat
     exec.parallelFor(other.count, [&](int line) {
         if (control.stop.stop_requested()) return;
         const double ov = other.value(line);
-        const double xv = spec.x.isFm() ? 0.0 : ov, yv = spec.x.isFm() ? ov : 0.0;
         const detail::ChartLine* cl = eval.line(line);
         const GearPairModel* model = cl != nullptr ? cl->model.get() : nullptr;
         if (model == nullptr) return;

@@ -59,7 +59,7 @@ inline std::optional<PeriodFamily> lineFamily(const GearPairModel& model, double
     const std::size_t share = kLineFamilyBudget / static_cast<std::size_t>(std::max(1, lineCount));
     try {
         return PeriodFamily(model.periodicSystem(1.0, model.defaultBlock()), 1.0 / fmMin, settings,
-                            std::min(share, std::size_t{64} << 20));
+                            std::min(share, PeriodFamily::defaultByteBudget()));
     } catch (const std::exception&) {
         return std::nullopt;
     }

@@ -84,10 +84,13 @@ void expectWithinEstimates(const FloquetSummary& r, const PeriodicSystem& sys, d
     const double eRef = x.errorEstimate / std::exp(x.logSpectralRadius);
     EXPECT_LE(std::abs(r.logSpectralRadius - x.logSpectralRadius), e + eRef) << what;
     EXPECT_LE(r.monodromyError, tol) << what;
-    if (r.verdict != Verdict::Marginal && x.verdict != Verdict::Marginal) EXPECT_EQ(r.verdict, x.verdict) << what;
+    if (r.verdict != Verdict::Marginal && x.verdict != Verdict::Marginal) {
+        EXPECT_EQ(r.verdict, x.verdict) << what;
+    }
     // The pair indicator is a smooth function of the multipliers: equal to their accuracy.
-    if (std::isfinite(r.pairIndicator) && std::isfinite(x.logSpectralRadius))
+    if (std::isfinite(r.pairIndicator) && std::isfinite(x.logSpectralRadius)) {
         EXPECT_NEAR(r.pairIndicator, summaryOf(x).pairIndicator, 1e-6) << what;
+    }
 }
 
 TEST(PeriodFamily, GearCellsAgreeWithTheReferenceWithinTheEstimates) {

@@ -28,7 +28,7 @@ class PeriodFamily {
     /// up to where it fits (coveredPeriod()), possibly none. Deterministic: the result depends only
     /// on the arguments.
     PeriodFamily(const PeriodicSystem& unit, double maxPeriod, const FloquetSettings& settings,
-                 std::size_t byteBudget = std::size_t{64} << 20);
+                 std::size_t byteBudget = defaultByteBudget());
     ~PeriodFamily();
     PeriodFamily(PeriodFamily&&) noexcept;
     PeriodFamily& operator=(PeriodFamily&&) noexcept;
@@ -49,6 +49,9 @@ class PeriodFamily {
     [[nodiscard]] long long storedTerms() const;
     [[nodiscard]] std::size_t bytes() const;
     [[nodiscard]] static constexpr int maxPieces() { return 96; }
+    /// Far more than maxPieces() pieces of the most terms take (< 2 MB for 6 states, ~8 MB for
+    /// 10): the default does not limit one line.
+    [[nodiscard]] static constexpr std::size_t defaultByteBudget() { return std::size_t{64} << 20; }
 
   private:
     struct Impl;
